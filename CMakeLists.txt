@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.16)
+# C is required: ParaView's VTK links MPI::MPI_C.
+project(SplatSPH VERSION 0.1.0 LANGUAGES C CXX)
+
+include(GNUInstallDirs)  # paraview_plugin_build needs CMAKE_INSTALL_INCLUDEDIR
+set(BUILD_SHARED_LIBS ON) # the plugin must be a shared library that LoadPlugin can open
+
+option(SPLAT_WITH_VTK "Build the VTK I/O layer, the filters and the ParaView plugin" ON)
+option(SPLAT_BUILD_PLUGIN "Build the SplatSPH ParaView plugin (needs SPLAT_WITH_VTK)" ON)
+option(SPLAT_WERROR "Treat compiler warnings as errors" OFF)
+option(SPLAT_BUILD_TESTS "Build the test suite" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SplatWarnings)
+include(SplatVersion)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(benchmark REQUIRED)
+if(SPLAT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
+if(SPLAT_WITH_VTK)
+  find_package(MPI REQUIRED COMPONENTS C)  # before VTK: ParaView's VTK links MPI::MPI_C
+  find_package(ParaView REQUIRED COMPONENTS RemotingServerManager)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML FiltersPoints FiltersCore
+    FiltersGeneral FiltersExtraction ParallelCore)
+endif()
+
+set(SPLAT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(solver)
+if(SPLAT_WITH_VTK)
+  add_subdirectory(vtkfilters)
+  if(SPLAT_BUILD_PLUGIN)
+    add_subdirectory(pvplugin)
+  endif()
+endif()
+if(SPLAT_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

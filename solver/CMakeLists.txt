@@ -1,0 +1,5 @@
+add_subdirectory(core)
+if(SPLAT_WITH_VTK)
+  add_subdirectory(io)
+endif()
+add_subdirectory(app)

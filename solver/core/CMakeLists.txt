@@ -1,0 +1,11 @@
+# splat_core: the VTK-free physics core (C++17, Eigen, OpenMP).
+add_library(splat_core
+  case/CaseSchema.cpp
+  case/CaseReader.cpp
+  case/CaseValidation.cpp
+)
+target_include_directories(splat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(splat_core
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE tomlplusplus::tomlplusplus)
+splat_warnings(splat_core)

@@ -1,0 +1,55 @@
+#pragma once
+// The dimension-erased face of a running SPH simulation, as the run loop and the CLI see it.
+// makeSimulation() picks the dimension and kernel from the case.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "case/Case.h"
+#include "output/Frame.h"
+
+namespace splat {
+
+/// Time-step statistics for run.json.
+struct DtStatistics {
+  long steps = 0;
+  double min = 0.0, max = 0.0, mean = 0.0;
+  std::map<std::string, long> governing;  ///< limit name (cfl, viscous, force, capillary, thermal, fixed) -> steps
+  std::vector<double> histogram_edges;     ///< log-spaced bin edges, s
+  std::vector<long> histogram_counts;
+};
+
+/// Estimates printed by `splatsph check` before anything is spent.
+struct RunEstimate {
+  long fluid_particles = 0;
+  long wall_particles = 0;
+  double dt = 0.0;
+  std::string governing_limit;
+  double sound_speed = 0.0;
+  long steps = 0;
+  double memory_bytes = 0.0;
+};
+
+class Simulation {
+ public:
+  virtual ~Simulation() = default;
+  /// Advances one time step.
+  virtual void step() = 0;
+  virtual double time() const = 0;
+  virtual long stepCount() const = 0;
+  virtual double lastDt() const = 0;
+  /// True when the physics says the run is over before time.end (e.g. fully solid).
+  virtual bool finished() const { return false; }
+  virtual Frame frame() const = 0;
+  virtual Diagnostics diagnostics() const = 0;
+  virtual DtStatistics dtStatistics() const = 0;
+  virtual RunEstimate estimate() const = 0;
+  /// Pair interactions evaluated so far (benchmarks).
+  virtual double pairEvaluations() const { return 0.0; }
+};
+
+/// Builds the scene of the case and the solver for its dimension and kernel.
+std::unique_ptr<Simulation> makeSimulation(const Case& c);
+
+}  // namespace splat

@@ -1,0 +1,2 @@
+# Test suite. Labels: unit, physics, vtk, pvbatch, e2e (ctest -L <label>).
+add_subdirectory(unit)

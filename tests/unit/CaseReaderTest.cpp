@@ -1,0 +1,114 @@
+// Case reading: values, units, material files, overrides, and errors that name file:line and key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "case/CaseReader.h"
+#include "common/Error.h"
+
+using namespace splat;
+
+namespace {
+const std::string kSource = SPLAT_SOURCE_DIR;
+
+std::string errorOf(const std::string& text, const std::vector<KeyOverride>& o = {}) {
+  try {
+    readCaseString(text, "test.toml", o, kSource + "/cases");
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CaseReader, ReadsValuesAndConvertsDegrees) {
+  const Case c = readCaseString(
+      "name = \"t\"\ndimension = 3\n[droplet]\ndiameter = 5e-5\nimpact_angle = 30\n"
+      "[numerics]\nkernel = \"wendland_c2\"\nspacing = 2e-6\n",
+      "t.toml");
+  EXPECT_EQ(c.dimension, 3);
+  EXPECT_DOUBLE_EQ(c.droplet.diameter, 5e-5);
+  EXPECT_NEAR(c.droplet.impact_angle, M_PI / 6, 1e-15);
+  EXPECT_EQ(c.numerics.kernel, KernelType::WendlandC2);
+  EXPECT_EQ(c.output.directory, "out/t");
+}
+
+TEST(CaseReader, MaterialFileThenCaseOverrides) {
+  const Case c = readCaseString("[material]\nfile = \"materials/ysz.toml\"\nsurface_tension = 0.5\n", "t.toml",
+                                {}, kSource + "/cases");
+  EXPECT_EQ(c.material.name, "YSZ");
+  EXPECT_DOUBLE_EQ(c.material.density, 5890.0);
+  EXPECT_DOUBLE_EQ(c.material.latent_heat, 7.07e5);
+  EXPECT_DOUBLE_EQ(c.material.surface_tension, 0.5);
+}
+
+TEST(CaseReader, UnknownKeyNamesLineAndKey) {
+  const std::string e = errorOf("name = \"x\"\n[droplet]\ndiameter = 6e-5\nspeeed = 3\n");
+  EXPECT_NE(e.find("test.toml:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("droplet.speeed"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("speed"), std::string::npos) << e;  // suggests the allowed keys
+}
+
+TEST(CaseReader, WrongTypeAndRange) {
+  std::string e = errorOf("[droplet]\ndiameter = \"big\"\n");
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+  e = errorOf("[droplet]\n\ndiameter = -1e-6\n");
+  EXPECT_NE(e.find("test.toml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("droplet.diameter"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  e = errorOf("[numerics]\nkernel = \"gauss\"\n");
+  EXPECT_NE(e.find("cubic_spline"), std::string::npos) << e;
+  e = errorOf("[droplet]\nimpact_angle = 95\n");
+  EXPECT_NE(e.find("degrees"), std::string::npos) << e;
+}
+
+TEST(CaseReader, OverridesFromCommandLine) {
+  const Case c = readCaseString("[droplet]\ndiameter = 6e-5\n", "t.toml",
+                                {parseOverride("droplet.diameter=3e-5"), parseOverride("numerics.kernel=wendland_c4"),
+                                 parseOverride("physics.gravity=[0,0,-9.81]")});
+  EXPECT_DOUBLE_EQ(c.droplet.diameter, 3e-5);
+  EXPECT_EQ(c.numerics.kernel, KernelType::WendlandC4);
+  EXPECT_DOUBLE_EQ(c.physics.gravity[2], -9.81);
+  const std::string e = errorOf("", {parseOverride("droplet.diameter=-2")});
+  EXPECT_NE(e.find("command line --set droplet.diameter"), std::string::npos) << e;
+  EXPECT_NE(errorOf("", {parseOverride("droplet.colour=red")}).find("unknown key"), std::string::npos);
+  EXPECT_THROW(parseOverride("no-equals-sign"), CaseError);
+}
+
+TEST(CaseReader, CrossKeyChecks) {
+  EXPECT_NE(errorOf("dimension = 2\n[droplet]\nshape = \"sphere\"\n").find("droplet.shape"), std::string::npos);
+  EXPECT_NE(errorOf("[time]\nend = 1e-6\noutput_interval = 2e-6\n").find("time.output_interval"), std::string::npos);
+}
+
+TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {
+  const Case a = readCaseString(
+      "name = \"rt\"\ndimension = 3\n[material]\nfile = \"materials/ysz.toml\"\n[droplet]\nimpact_angle = 45\n"
+      "[[fluid_box]]\nmin = [0, 0, 0]\nmax = [1e-4, 1e-4, 1e-4]\n",
+      "t.toml", {}, kSource + "/cases");
+  auto withoutComments = [](const std::string& t) {
+    std::string out, line;
+    std::istringstream in(t);
+    while (std::getline(in, line))
+      if (line.rfind('#', 0) != 0) out += line + "\n";
+    return out;
+  };
+  const std::string text = resolvedCaseToml(a);
+  const Case b = readCaseString(text, "resolved.toml");
+  EXPECT_EQ(withoutComments(resolvedCaseToml(b)), withoutComments(text));
+  EXPECT_NEAR(b.droplet.impact_angle, M_PI / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(b.material.conductivity_liquid, 2.32);
+  ASSERT_EQ(b.fluid_boxes.size(), 1u);
+  EXPECT_DOUBLE_EQ(b.fluid_boxes[0].max[2], 1e-4);
+}
+
+TEST(CaseReader, FormatDocIsCurrent) {
+  std::ifstream in(kSource + "/docs/case-format.md");
+  ASSERT_TRUE(in) << "docs/case-format.md is missing; regenerate with `splatsph case-format`";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(doc, caseFormatMarkdown()) << "docs/case-format.md is stale: run `splatsph case-format > docs/case-format.md`";
+}
