@@ -45,8 +45,8 @@ endif()
 
 set(SPLAT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(solver)
+add_subdirectory(vtkfilters)  # its VTK-free algorithms build without VTK too
 if(SPLAT_WITH_VTK)
-  add_subdirectory(vtkfilters)
   if(SPLAT_BUILD_PLUGIN)
     add_subdirectory(pvplugin)
   endif()

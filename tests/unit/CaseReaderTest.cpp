@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -107,8 +108,9 @@ TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {
 }
 
 TEST(CaseReader, FormatDocIsCurrent) {
+  if (std::getenv("SPLAT_UPDATE_DOCS")) std::ofstream(kSource + "/docs/case-format.md") << caseFormatMarkdown();
   std::ifstream in(kSource + "/docs/case-format.md");
   ASSERT_TRUE(in) << "docs/case-format.md is missing; regenerate with `splatsph case-format`";
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(doc, caseFormatMarkdown()) << "docs/case-format.md is stale: run `splatsph case-format > docs/case-format.md`";
+  EXPECT_EQ(doc, caseFormatMarkdown()) << "docs/case-format.md is stale: rerun this test with SPLAT_UPDATE_DOCS=1";
 }

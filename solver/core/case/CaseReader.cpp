@@ -397,8 +397,8 @@ std::string resolvedCaseToml(const Case& c) {
 std::string caseFormatMarkdown() {
   std::ostringstream o;
   o << "# Case file format (format_version = 1)\n\n"
-       "Generated from the schema in `solver/core/case/CaseSchema.cpp` by `splatsph case-format`;\n"
-       "a test keeps this file and the schema identical.\n\n"
+       "Generated from the schema in `solver/core/case/CaseSchema.cpp` by the unit test\n"
+       "`CaseReader.FormatDocIsCurrent` (run it with SPLAT_UPDATE_DOCS=1), which keeps both identical.\n\n"
        "Case files are TOML. Units are SI; angles are in degrees. Enums are given by name.\n"
        "Vectors are in frame axes `[x, y, z]`: the substrate is the plane z = 0 with normal +z, the\n"
        "tangential impact velocity points along +x, and 2D runs lie in the x-z plane (y = 0).\n"

@@ -1,0 +1,1 @@
+# vtkfilters: owned by the filters work (issue 5)
