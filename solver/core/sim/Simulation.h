@@ -36,6 +36,10 @@ class Simulation {
   virtual ~Simulation() = default;
   /// Advances one time step.
   virtual void step() = 0;
+  /// The next step() must not go past physical time t (output times are hit exactly: the run loop
+  /// calls this before each step with the next output time). Implementations clamp their dt.
+  virtual void setStepLimit(double t) { step_limit_ = t; }
+  double stepLimit() const { return step_limit_; }
   virtual double time() const = 0;
   virtual long stepCount() const = 0;
   virtual double lastDt() const = 0;
@@ -47,6 +51,9 @@ class Simulation {
   virtual RunEstimate estimate() const = 0;
   /// Pair interactions evaluated so far (benchmarks).
   virtual double pairEvaluations() const { return 0.0; }
+
+ protected:
+  double step_limit_ = 1e300;
 };
 
 /// Builds the scene of the case and the solver for its dimension and kernel.
