@@ -3,6 +3,7 @@ add_library(splat_core
   case/CaseSchema.cpp
   case/CaseReader.cpp
   case/CaseValidation.cpp
+  case/Dimensionless.cpp
 )
 target_include_directories(splat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(splat_core

@@ -1,0 +1,95 @@
+#include "RunFolder.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "SplatVersion.h"
+#include "case/CaseReader.h"
+#include "case/Dimensionless.h"
+#include "common/Error.h"
+
+namespace splat {
+namespace fs = std::filesystem;
+
+std::string versionString() { return std::string(SPLAT_VERSION) + " (git " + SPLAT_GIT_REVISION + ")"; }
+
+RunFolder::RunFolder(std::string dir, const std::string& name, bool force) : dir_(std::move(dir)), name_(name) {
+  std::error_code ec;
+  if (fs::exists(dir_)) {
+    if (!fs::is_directory(dir_)) throw OutputError("output path '" + dir_ + "' exists and is not a folder");
+    if (!fs::is_empty(dir_)) {
+      if (!force)
+        throw OutputError("output folder '" + dir_ + "' already exists and is not empty; pass --force to overwrite "
+                          "it or choose another with --output / --set output.directory=...");
+      // Remove only what a run writes, so a user's other files survive.
+      for (const auto* f : {"run.json", "diagnostics.csv", "case.resolved.toml"}) fs::remove(fs::path(dir_) / f, ec);
+      fs::remove(fs::path(dir_) / (name_ + ".pvd"), ec);
+      fs::remove_all(fs::path(dir_) / "frames", ec);
+    }
+  }
+  fs::create_directories(fs::path(dir_) / "frames", ec);
+  if (ec) throw OutputError("cannot create output folder '" + dir_ + "': " + ec.message());
+  diagnostics_.open(fs::path(dir_) / "diagnostics.csv");
+  if (!diagnostics_) throw OutputError("cannot write " + dir_ + "/diagnostics.csv");
+  diagnostics_ << "time,step,dt,mass,momentum_x,momentum_y,momentum_z,kinetic_energy,internal_energy,"
+                  "total_energy,substrate_heat,max_speed,solid_fraction,mushy_fraction,liquid_fraction\n";
+}
+
+std::string RunFolder::frameFile(long index) const {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "_%06ld.vtp", index);
+  return "frames/" + name_ + buf;
+}
+
+void RunFolder::writeResolvedCase(const Case& c) const {
+  std::ofstream o(fs::path(dir_) / "case.resolved.toml");
+  o << resolvedCaseToml(c);
+  if (!o) throw OutputError("cannot write " + dir_ + "/case.resolved.toml");
+}
+
+void RunFolder::appendDiagnostics(const Diagnostics& d) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%.17g,%ld,%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.6g,%.6g,%.6g\n",
+                d.time, d.step, d.dt, d.mass, d.momentum[0], d.momentum[1], d.momentum[2], d.kinetic_energy,
+                d.internal_energy, d.total_energy, d.substrate_heat, d.max_speed, d.solid_fraction,
+                d.mushy_fraction, d.liquid_fraction);
+  diagnostics_ << buf << std::flush;
+}
+
+void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
+  nlohmann::json j;
+  j["version"] = versionString();
+  j["case"] = {{"name", c.name}, {"file", info.case_file}, {"dimension", c.dimension}};
+  j["threads"] = info.threads;
+  j["end"] = runEndName(info.result.end);
+  if (!info.result.message.empty()) j["message"] = info.result.message;
+  j["wall_time_s"] = info.result.wall_seconds;
+  j["steps"] = info.steps;
+  j["final_time"] = info.final_time;
+  j["frames"] = info.result.frames;
+  j["particles"] = {{"fluid", info.estimate.fluid_particles}, {"wall", info.estimate.wall_particles}};
+  j["sound_speed"] = info.estimate.sound_speed;
+  const auto& dt = info.dt;
+  j["dt"] = {{"steps", dt.steps}, {"min", dt.min}, {"max", dt.max}, {"mean", dt.mean},
+             {"governing", dt.governing},
+             {"histogram", {{"edges", dt.histogram_edges}, {"counts", dt.histogram_counts}}}};
+  if (info.result.wall_seconds > 0 && info.steps > 0)
+    j["particle_steps_per_s"] =
+        static_cast<double>(info.estimate.fluid_particles + info.estimate.wall_particles) * info.steps /
+        info.result.wall_seconds;
+  const ImpactNumbers n = impactNumbers(c);
+  j["impact"] = {{"reynolds", n.reynolds}, {"weber", n.weber}, {"ohnesorge", n.ohnesorge},
+                 {"sommerfeld", n.sommerfeld}, {"critical_angle_deg", n.critical_angle * 180.0 / M_PI},
+                 {"stefan", n.stefan}};
+  const std::string path = dir_ + "/run.json", tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp);
+    o << j.dump(2) << "\n";
+    if (!o) throw OutputError("cannot write " + path);
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace splat

@@ -1,0 +1,94 @@
+#include "RunLoop.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "OutputSchedule.h"
+#include "common/Error.h"
+
+namespace splat {
+
+const char* runEndName(RunEnd e) {
+  switch (e) {
+    case RunEnd::Completed: return "completed";
+    case RunEnd::Finished: return "finished";
+    case RunEnd::Interrupted: return "interrupted";
+    case RunEnd::Unstable: return "unstable";
+    case RunEnd::StepLimit: return "step_limit";
+  }
+  return "?";
+}
+
+namespace {
+
+void printProgress(std::ostream& os, double t, double end, double steps_per_s, double eta_s, long step) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "\r%6.2f %%  t = %.4g s  step %ld  %.0f steps/s  ETA %.0f s   ",
+                100.0 * t / end, t, step, steps_per_s, eta_s);
+  os << buf << std::flush;
+}
+
+}  // namespace
+
+RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const RunOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto last_progress = start;
+  RunResult result;
+  const OutputSchedule schedule(c.time.output_interval, c.time.end);
+  const double end = c.time.end;
+
+  auto emit = [&] {
+    sink.write(sim.frame(), sim.diagnostics());
+    ++result.frames;
+  };
+
+  long k = 0;  // outputs written
+  emit();
+  const long start_step = sim.stepCount();
+  try {
+    while (true) {
+      const double target = schedule.timeOf(k + 1);
+      sim.setStepLimit(target);
+      sim.step();
+      if (OutputSchedule::reached(sim.time(), target)) {
+        ++k;
+        emit();
+        if (OutputSchedule::reached(sim.time(), end)) { result.end = RunEnd::Completed; break; }
+      }
+      if (sim.finished()) {
+        if (!OutputSchedule::reached(sim.time(), schedule.timeOf(k))) emit();
+        result.end = RunEnd::Finished;
+        break;
+      }
+      if (c.time.max_steps > 0 && sim.stepCount() - start_step >= c.time.max_steps) {
+        emit();
+        result.end = RunEnd::StepLimit;
+        break;
+      }
+      if (options.stop && options.stop->load()) {
+        emit();
+        result.end = RunEnd::Interrupted;
+        break;
+      }
+      if (options.progress) {
+        const auto now = clock::now();
+        if (std::chrono::duration<double>(now - last_progress).count() > options.progress_interval_s) {
+          last_progress = now;
+          const double wall = std::chrono::duration<double>(now - start).count();
+          const double rate = (sim.stepCount() - start_step) / wall;
+          const double eta = sim.time() > 0 ? wall * (end - sim.time()) / sim.time() : 0.0;
+          printProgress(*options.progress, sim.time(), end, rate, eta, sim.stepCount());
+        }
+      }
+    }
+  } catch (const InstabilityError& e) {
+    result.end = RunEnd::Unstable;
+    result.message = e.what();
+  }
+  if (options.progress) *options.progress << "\n";
+  result.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  return result;
+}
+
+}  // namespace splat

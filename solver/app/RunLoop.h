@@ -1,0 +1,40 @@
+#pragma once
+// The run loop: steps a Simulation to the end time, hands frames to a sink at the output times,
+// logs diagnostics, reports progress and stops cleanly on request (Ctrl-C) or instability.
+#include <atomic>
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "sim/Simulation.h"
+
+namespace splat {
+
+/// Receives frames and diagnostics (the CLI's sink writes .vtp + .pvd + diagnostics.csv).
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void write(const Frame& frame, const Diagnostics& diagnostics) = 0;
+};
+
+enum class RunEnd { Completed, Finished, Interrupted, Unstable, StepLimit };
+const char* runEndName(RunEnd e);
+
+struct RunResult {
+  RunEnd end = RunEnd::Completed;
+  std::string message;   ///< instability message when Unstable
+  double wall_seconds = 0.0;
+  long frames = 0;
+};
+
+struct RunOptions {
+  const std::atomic<bool>* stop = nullptr;  ///< set by the SIGINT handler
+  std::ostream* progress = nullptr;         ///< progress line target (a terminal), or nullptr
+  double progress_interval_s = 0.5;         ///< wall seconds between progress updates
+};
+
+/// Runs `sim` to c.time.end (or until sim.finished(), time.max_steps, a stop request, or an
+/// InstabilityError, which is caught and reported in the result; the last good frame stays on disk).
+RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const RunOptions& options);
+
+}  // namespace splat

@@ -1,0 +1,20 @@
+#pragma once
+// VTK XML PolyData output of solver frames: binary appended, zlib-compressed, one vertex cell per
+// particle; written atomically (temporary file + rename). The only VTK code of the solver.
+#include <string>
+
+#include <vtkSmartPointer.h>
+
+#include "output/Frame.h"
+
+class vtkPolyData;
+
+namespace splat {
+
+/// Converts a VTK-free frame to vtkPolyData (points, vertex cells, point and field data).
+vtkSmartPointer<vtkPolyData> frameToPolyData(const Frame& frame);
+
+/// Writes `frame` to `path` (.vtp) through `path.tmp` + rename; throws OutputError on failure.
+void writeFrameVtp(const Frame& frame, const std::string& path);
+
+}  // namespace splat
