@@ -1,5 +1,6 @@
 add_subdirectory(core)
+add_subdirectory(app)
 if(SPLAT_WITH_VTK)
   add_subdirectory(io)
+  add_subdirectory(cli)
 endif()
-add_subdirectory(app)

@@ -1,2 +1,5 @@
 # Test suite. Labels: unit, physics, vtk, pvbatch, e2e (ctest -L <label>).
 add_subdirectory(unit)
+if(SPLAT_WITH_VTK)
+  add_subdirectory(io)
+endif()

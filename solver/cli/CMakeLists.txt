@@ -1,0 +1,4 @@
+# splatsph: the command line (needs the VTK I/O layer).
+add_executable(splatsph main.cpp RunCommand.cpp CheckCommand.cpp VtpFrameSink.cpp)
+target_link_libraries(splatsph PRIVATE splat_app splat_io splat_core CLI11::CLI11)
+splat_warnings(splatsph)

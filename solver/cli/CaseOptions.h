@@ -1,0 +1,27 @@
+#pragma once
+// The options every case-reading subcommand shares: the case file and --set overrides.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "case/CaseReader.h"
+
+namespace splat::cli {
+
+struct CaseOptions {
+  std::string case_file;
+  std::vector<std::string> sets;
+
+  void add(CLI::App& cmd) {
+    cmd.add_option("case", case_file, "case file (TOML)")->required();
+    cmd.add_option("--set", sets, "override a key: --set droplet.impact_angle=60 (repeatable)");
+  }
+  Case read() const {
+    std::vector<KeyOverride> o;
+    for (const auto& s : sets) o.push_back(parseOverride(s));
+    return readCase(case_file, o);
+  }
+};
+
+}  // namespace splat::cli

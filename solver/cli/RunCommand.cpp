@@ -1,0 +1,84 @@
+// splatsph run CASE.toml: run a case into its output folder (.pvd + frames, run.json, diagnostics.csv).
+#include <omp.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "CaseOptions.h"
+#include "Commands.h"
+#include "RunFolder.h"
+#include "VtpFrameSink.h"
+
+namespace splat::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};  // set by SIGINT; the run loop writes a last frame and stops
+extern "C" void onInterrupt(int) { g_stop.store(true); }
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("run", "run a case; frames (.vtp + .pvd), run.json and diagnostics.csv go to "
+                                        "its output folder");
+  auto opts = std::make_shared<CaseOptions>();
+  opts->add(*cmd);
+  struct RunArgs {
+    std::string output;
+    bool force = false;
+    int threads = 0;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<RunArgs>();
+  cmd->add_option("-o,--output", args->output, "output folder (default: the case's output.directory)");
+  cmd->add_flag("--force", args->force, "overwrite an existing output folder");
+  cmd->add_option("-t,--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress line");
+  cmd->callback([opts, args, &exit_code] {
+    Case c = opts->read();  // all input errors surface here, before any output is touched
+    if (!args->output.empty()) c.output.directory = args->output;
+    if (args->threads > 0) omp_set_num_threads(args->threads);
+    auto sim = makeSimulation(c);
+    RunFolder folder(c.output.directory, c.name, args->force);
+    folder.writeResolvedCase(c);
+    VtpFrameSink sink(folder);
+
+    g_stop = false;
+    auto previous = std::signal(SIGINT, onInterrupt);
+    RunOptions ro;
+    ro.stop = &g_stop;
+    ro.progress = (!args->quiet && isatty(STDERR_FILENO)) ? &std::cerr : nullptr;
+    const RunResult r = runSimulation(*sim, c, sink, ro);
+    std::signal(SIGINT, previous);
+
+    RunFolder::RunInfo info;
+    info.case_file = opts->case_file;
+    info.threads = omp_get_max_threads();
+    info.result = r;
+    info.dt = sim->dtStatistics();
+    info.estimate = sim->estimate();
+    info.final_time = sim->time();
+    info.steps = sim->stepCount();
+    folder.writeRunJson(c, info);
+
+    std::cout << "run " << runEndName(r.end) << ": t = " << sim->time() << " s after " << sim->stepCount()
+              << " steps in " << r.wall_seconds << " s wall; " << r.frames << " frames\n"
+              << "  frames:      " << folder.pvdPath() << "\n"
+              << "  diagnostics: " << folder.dir() << "/diagnostics.csv\n"
+              << "  run record:  " << folder.dir() << "/run.json\n";
+    switch (r.end) {
+      case RunEnd::Unstable:
+        std::cerr << "error: " << r.message << "; the last good frame is " << folder.pvdPath() << "\n";
+        exit_code = kUnstable;
+        break;
+      case RunEnd::Interrupted:
+        std::cerr << "interrupted: last frame written at t = " << sim->time() << " s\n";
+        exit_code = kInterrupted;
+        break;
+      default: exit_code = kOk;
+    }
+  });
+}
+
+}  // namespace splat::cli
