@@ -29,12 +29,15 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     bool force = false;
     int threads = 0;
     bool quiet = false;
+    bool print_dir = false;
   };
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("-o,--output", args->output, "output folder (default: the case's output.directory)");
   cmd->add_flag("--force", args->force, "overwrite an existing output folder");
   cmd->add_option("-t,--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line");
+  cmd->add_flag("--print-output-dir", args->print_dir,
+                "print only the output folder on stdout (the summary goes to stderr), for scripts");
   cmd->callback([opts, args, &exit_code] {
     Case c = opts->read();  // all input errors surface here, before any output is touched
     if (!args->output.empty()) c.output.directory = args->output;
@@ -62,7 +65,9 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     info.steps = sim->stepCount();
     folder.writeRunJson(c, info);
 
-    std::cout << "run " << runEndName(r.end) << ": t = " << sim->time() << " s after " << sim->stepCount()
+    std::ostream& summary = args->print_dir ? std::cerr : std::cout;
+    if (args->print_dir) std::cout << folder.dir() << std::endl;
+    summary << "run " << runEndName(r.end) << ": t = " << sim->time() << " s after " << sim->stepCount()
               << " steps in " << r.wall_seconds << " s wall; " << r.frames << " frames\n"
               << "  frames:      " << folder.pvdPath() << "\n"
               << "  diagnostics: " << folder.dir() << "/diagnostics.csv\n"

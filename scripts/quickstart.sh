@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The main job: install what is missing, build Release, run the default case (the study's 2D YSZ
+# droplet at 45 degrees), extract its metrics, render its images, and print where everything is.
+# Usage: bash scripts/quickstart.sh [CASE.toml] ; re-running replaces that case's previous output.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+build=${SPLAT_BUILD_DIR:-build}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j "$(nproc)"
+case_file=${1:-cases/ysz-2d-45deg.toml}
+splatsph="$build/bin/splatsph"
+"$splatsph" check --brief "$case_file"
+out=$("$splatsph" run "$case_file" --force --print-output-dir)
+name=$(basename "$(ls "$out"/*.pvd)" .pvd)
+pvd="$out/$name.pvd"
+if "$splatsph" --help | grep -q ' metrics'; then
+  "$splatsph" metrics "$pvd" -o "$out/metrics.csv" --json "$out/summary.json"
+fi
+if "$splatsph" --help | grep -q ' render'; then
+  "$splatsph" render "$pvd" -o "$out/images" || echo "quickstart: rendering failed (see above); the run and metrics are fine" >&2
+fi
+echo
+echo "SplatSPH quick start done:"
+echo "  frames (open in ParaView): $pvd"
+[ -f "$out/metrics.csv" ] && echo "  metrics:                   $out/metrics.csv, $out/summary.json"
+[ -d "$out/images" ] && echo "  images:                    $out/images/"
+echo "  run record:                $out/run.json, $out/diagnostics.csv"
