@@ -1,7 +1,9 @@
 add_executable(splat_unit_tests
   CaseReaderTest.cpp
+  DimensionlessTest.cpp
+  RunLoopTest.cpp
 )
-target_link_libraries(splat_unit_tests PRIVATE splat_core GTest::gtest GTest::gtest_main)
+target_link_libraries(splat_unit_tests PRIVATE splat_app splat_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(splat_unit_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")
 splat_warnings(splat_unit_tests)
 gtest_discover_tests(splat_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

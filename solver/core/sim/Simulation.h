@@ -37,7 +37,8 @@ class Simulation {
   /// Advances one time step.
   virtual void step() = 0;
   /// The next step() must not go past physical time t (output times are hit exactly: the run loop
-  /// calls this before each step with the next output time). Implementations clamp their dt.
+  /// calls this before each step with the next output time). Implementations clamp their dt, and a
+  /// step that reaches t within round-off (t + dt >= t (1 - 1e-12)) must leave time() == t exactly.
   virtual void setStepLimit(double t) { step_limit_ = t; }
   double stepLimit() const { return step_limit_; }
   virtual double time() const = 0;
