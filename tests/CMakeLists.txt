@@ -2,4 +2,5 @@
 add_subdirectory(unit)
 if(SPLAT_WITH_VTK)
   add_subdirectory(io)
+  add_subdirectory(e2e)
 endif()

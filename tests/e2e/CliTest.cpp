@@ -1,0 +1,192 @@
+// The command line end to end: errors name the file, line, key and what is allowed, exit non-zero,
+// and never touch earlier output; a short run writes every contract array at exact times.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include "PvdIndex.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kExe = SPLATSPH_EXE;
+const std::string kSource = SPLAT_SOURCE_DIR;
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("splat_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliResult run(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + kExe + "' " + args + " >'" + out.string() +
+                            "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  std::string smokeCase() const { return kSource + "/cases/smoke-2d.toml"; }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(Cli, VersionHasGitRevision) {
+  const auto r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("git "), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, MissingCaseFile) {
+  const auto r = run("check nowhere.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nowhere.toml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, UnknownKeyWithItsLine) {
+  write("bad.toml", "name = \"bad\"\n[droplet]\ndiameter = 6e-5\ncolour = \"red\"\n");
+  const auto r = run("check bad.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.toml:4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("droplet.colour"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown key"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, WrongType) {
+  write("bad.toml", "[numerics]\nspacing = \"fine\"\n");
+  const auto r = run("run bad.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.toml:2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("numerics.spacing"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("expected a number"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "bad input must not create output";
+}
+
+TEST_F(Cli, NegativeDiameter) {
+  write("bad.toml", "name = \"neg\"\n[droplet]\n\ndiameter = -60e-6\n");
+  auto r = run("check bad.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.toml:4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("droplet.diameter"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("> 0"), std::string::npos) << r.err;
+  r = run("check '" + smokeCase() + "' --set droplet.diameter=-1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--set droplet.diameter"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, CheckPrintsTheNumbersBeforeRunning) {
+  const auto r = run("check --brief '" + kSource + "/cases/ysz-2d-45deg.toml'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* s : {"Re ", "We ", "Oh ", "K = We^1/2 Re^1/4", "critical angle", "Stefan number", "particles",
+                        "dt (initial)", "governed by", "steps to", "memory"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  // Re at 45 degrees: 5890 * 60e-6 * 80 cos 45 / 0.008 = 2499.
+  EXPECT_NE(r.out.find("2499."), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(Cli, ExistingOutputNeedsForceAndSurvivesWithout) {
+  fs::create_directories(dir_ / "o");
+  write("o/precious.txt", "earlier result");
+  auto r = run("run '" + smokeCase() + "' -o o --set time.end=2e-8 --set time.output_interval=1e-8");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'o'"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir_ / "o/precious.txt"), "earlier result");
+  r = run("run '" + smokeCase() + "' -o o --force -q --set time.end=2e-8 --set time.output_interval=1e-8");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "o/smoke-2d.pvd"));
+  EXPECT_EQ(slurp(dir_ / "o/precious.txt"), "earlier result") << "--force replaces run outputs only";
+}
+
+TEST_F(Cli, ShortRunWritesTheFrameContract) {
+  const auto r = run("run '" + smokeCase() + "' -o o -q --set time.end=1e-7 --set time.output_interval=2.5e-8");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const auto entries = splat::PvdIndex::read((dir_ / "o/smoke-2d.pvd").string());
+  ASSERT_EQ(entries.size(), 5u);
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    EXPECT_EQ(entries[k].time, std::min(k * 2.5e-8, 1e-7)) << k;
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((dir_ / "o" / entries[k].file).string().c_str());
+    reader->Update();
+    vtkPolyData* pd = reader->GetOutput();
+    ASSERT_GT(pd->GetNumberOfPoints(), 100);
+    EXPECT_EQ(pd->GetNumberOfVerts(), pd->GetNumberOfPoints());
+    for (const char* a : {"Velocity", "Density", "Pressure", "Mass", "Temperature", "InternalEnergy",
+                          "LiquidFraction", "Phase", "Kind", "Id"})
+      ASSERT_NE(pd->GetPointData()->GetArray(a), nullptr) << a;
+    EXPECT_EQ(pd->GetPointData()->GetArray("Velocity")->GetNumberOfComponents(), 3);
+    for (const char* a : {"TimeValue", "Step", "Dimension", "ParticleSpacing", "SmoothingLength", "DropletDiameter",
+                          "ImpactAngle", "ImpactSpeed", "MeltingTemperature", "SubstrateOrigin", "SubstrateNormal"})
+      ASSERT_NE(pd->GetFieldData()->GetArray(a), nullptr) << a;
+    EXPECT_EQ(pd->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0), entries[k].time);
+    EXPECT_DOUBLE_EQ(pd->GetFieldData()->GetArray("ImpactAngle")->GetComponent(0, 0), 45.0);
+    EXPECT_EQ(pd->GetFieldData()->GetArray("Dimension")->GetComponent(0, 0), 2.0);
+    double b[6];
+    pd->GetBounds(b);
+    EXPECT_EQ(b[2], 0.0);  // 2D lies in the x-z plane
+    EXPECT_EQ(b[3], 0.0);
+    if (k == 0) {  // droplet moves along +x and down at 45 degrees
+      auto* v = pd->GetPointData()->GetArray("Velocity");
+      auto* kind = pd->GetPointData()->GetArray("Kind");
+      for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+        if (kind->GetComponent(i, 0) == 0) {
+          EXPECT_NEAR(v->GetComponent(i, 0), 80.0 * std::sqrt(0.5), 1e-9);
+          EXPECT_NEAR(v->GetComponent(i, 2), -80.0 * std::sqrt(0.5), 1e-9);
+          break;
+        }
+    }
+  }
+  const auto run_json = nlohmann::json::parse(slurp(dir_ / "o/run.json"));
+  for (const char* key : {"version", "case", "threads", "wall_time_s", "steps", "dt", "end"})
+    EXPECT_TRUE(run_json.contains(key)) << key;
+  EXPECT_EQ(run_json["end"], "completed");
+  EXPECT_GT(run_json["dt"]["steps"].get<long>(), 0);
+  EXPECT_FALSE(run_json["dt"]["governing"].empty());
+  std::istringstream diag(slurp(dir_ / "o/diagnostics.csv"));
+  std::string line;
+  int rows = 0;
+  while (std::getline(diag, line)) ++rows;
+  EXPECT_EQ(rows, 1 + 5);
+  EXPECT_TRUE(fs::exists(dir_ / "o/case.resolved.toml"));
+}
