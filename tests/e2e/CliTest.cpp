@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -189,4 +190,44 @@ TEST_F(Cli, ShortRunWritesTheFrameContract) {
   while (std::getline(diag, line)) ++rows;
   EXPECT_EQ(rows, 1 + 5);
   EXPECT_TRUE(fs::exists(dir_ / "o/case.resolved.toml"));
+}
+
+TEST_F(Cli, InstabilityStopsWithStepParticleAndQuantityAndKeepsFrames) {
+  // A fixed dt 100x above the CFL limit must blow up; the solver has to notice and say where.
+  const auto r = run("run '" + smokeCase() + "' -o o -q --set time.mode=fixed --set time.dt=5e-9 "
+                     "--set time.end=2e-6 --set time.output_interval=5e-8");
+  EXPECT_EQ(r.code, 4) << r.err << r.out;
+  EXPECT_NE(r.err.find("unstable at step"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("particle"), std::string::npos) << r.err;
+  const auto entries = splat::PvdIndex::read((dir_ / "o/smoke-2d.pvd").string());
+  ASSERT_GE(entries.size(), 1u);
+  for (const auto& e : entries) EXPECT_TRUE(fs::exists(dir_ / "o" / e.file)) << e.file;
+  const auto run_json = nlohmann::json::parse(slurp(dir_ / "o/run.json"));
+  EXPECT_EQ(run_json["end"], "unstable");
+}
+
+TEST_F(Cli, CtrlCWritesALastFrameAndAValidIndex) {
+  const std::string cmd = "cd '" + dir_.string() + "' && exec '" + kExe + "' run '" + smokeCase() +
+                          "' -o o -q --set time.end=1e-3 --set time.output_interval=1e-4 >out.txt 2>err.txt";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the initial frame exists, then interrupt.
+  for (int i = 0; i < 200 && !fs::exists(dir_ / "o/smoke-2d.pvd"); ++i) usleep(50000);
+  usleep(300000);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(dir_ / "err.txt");
+  const auto entries = splat::PvdIndex::read((dir_ / "o/smoke-2d.pvd").string());
+  ASSERT_EQ(entries.size(), 2u);  // the initial frame and the one written at the interrupt
+  EXPECT_GT(entries[1].time, 0.0);
+  EXPECT_LT(entries[1].time, 1e-4);
+  const auto run_json = nlohmann::json::parse(slurp(dir_ / "o/run.json"));
+  EXPECT_EQ(run_json["end"], "interrupted");
+  EXPECT_EQ(run_json["final_time"].get<double>(), entries[1].time);
 }
