@@ -1,0 +1,1 @@
+# Tests of the splat metrics. Labels: unit (VTK-free), vtk (filters), mpi via vtk.

@@ -1,0 +1,44 @@
+#pragma once
+// The droplet particles of one frame, VTK-free, as the metric algorithms read them
+// (docs/output-format.md: positions in metres, substrate plane through SubstrateOrigin).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace splat::metrics {
+
+/// Frame-level values from the frame's field data (docs/output-format.md).
+struct FrameInfo {
+  int dimension = 3;                 ///< 2 (x-z plane) or 3
+  double time = 0.0;                 ///< s
+  long step = 0;
+  double spacing = 0.0;              ///< initial particle spacing dx, m
+  double smoothingLength = 0.0;      ///< h, m
+  double dropletDiameter = 0.0;      ///< d, m
+  double impactAngleDeg = 90.0;      ///< degrees between velocity and substrate
+  std::array<double, 3> substrateOrigin{0.0, 0.0, 0.0};
+  std::array<double, 3> substrateNormal{0.0, 0.0, 1.0};
+};
+
+/// Droplet particles (Kind == 0) as structure of arrays; substrate particles are not included.
+struct ParticleSet {
+  FrameInfo info;
+  std::vector<double> position;        ///< 3 x N, m
+  std::vector<double> mass;            ///< kg (per unit depth in 2D)
+  std::vector<double> density;         ///< kg/m^3
+  std::vector<double> liquidFraction;  ///< 0..1
+  std::vector<int> phase;              ///< 0 solid, 1 mushy, 2 liquid
+
+  std::size_t size() const { return mass.size(); }
+  const double* point(std::size_t i) const { return position.data() + 3 * i; }
+  /// Appends one particle; used by the adaptors and the tests.
+  void add(const std::array<double, 3>& x, double m, double rho, double lf, int ph) {
+    position.insert(position.end(), x.begin(), x.end());
+    mass.push_back(m);
+    density.push_back(rho);
+    liquidFraction.push_back(lf);
+    phase.push_back(ph);
+  }
+};
+
+}  // namespace splat::metrics

@@ -1,0 +1,45 @@
+#pragma once
+// One row of splat metrics (docs/metrics.md): the footprint, fragments and phase fractions of a
+// frame, with the column names shared by the VTK table, the CSV and the summary.
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "metrics/Footprint.h"
+#include "metrics/FragmentAnalysis.h"
+#include "metrics/FrontGeometry.h"
+#include "metrics/ParticleSet.h"
+#include "metrics/PhaseFractions.h"
+
+namespace splat::metrics {
+
+struct MetricsOptions {
+  FootprintOptions footprint;
+  FragmentOptions fragments;
+};
+
+struct MetricsRow {
+  double time = 0.0;
+  long step = 0;
+  Footprint footprint;
+  double flatteningRatio = 0.0;  ///< xi = D/d (Eq. 19)
+  std::array<double, 3> centroid{0.0, 0.0, 0.0};  ///< mass centroid of the main splat
+  PhaseFractions phases;
+  HeightStats front;             ///< liquid-fraction 0.5 front height above the substrate
+  double spreadingSpeed = 0.0;   ///< dD/dt from the previous row (NaN for the first)
+  FragmentResult fragments;
+};
+
+/// Metrics of `set` given its cluster labels; `front` comes from the phase-front filter.
+MetricsRow computeMetrics(const ParticleSet& set, const std::vector<int>& labels,
+                          const HeightStats& front, const MetricsOptions& options);
+
+/// Fills spreadingSpeed of `row` from the previous row (backward difference).
+void setSpreadingSpeed(MetricsRow& row, const MetricsRow* previous);
+
+/// Column names and values, in table order (NaN for undefined values).
+std::vector<std::pair<std::string, double>> metricsColumns(const MetricsRow& row);
+std::vector<std::string> metricsColumnNames();
+
+}  // namespace splat::metrics
