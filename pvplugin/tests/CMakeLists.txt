@@ -1,0 +1,1 @@
+# pvbatch tests (label pvbatch)
