@@ -4,6 +4,11 @@ add_library(splat_core
   case/CaseReader.cpp
   case/CaseValidation.cpp
   case/Dimensionless.cpp
+  scene/SceneBuilder.cpp
+  physics/ModelFactory.cpp
+  sim/MakeSimulation.cpp
+  sim/SphSolver2D.cpp
+  sim/SphSolver3D.cpp
 )
 target_include_directories(splat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(splat_core

@@ -1,0 +1,147 @@
+#pragma once
+// Cell-linked list with a counting sort into cell order, and compact per-particle neighbour lists
+// (fixed stride) rebuilt every step. Fluid particles see fluid and wall neighbours; wall particles
+// see fluid neighbours only, unless wall-wall pairs are requested (conducting substrate).
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "neighbour/CellGrid.h"
+
+namespace splat {
+
+template <int D>
+class NeighbourSearch {
+ public:
+  using Vec = VecD<D>;
+
+  explicit NeighbourSearch(double support) : grid_(support) {}
+
+  CellGrid<D>& grid() { return grid_; }
+  const CellGrid<D>& grid() const { return grid_; }
+  void setWallWallPairs(bool on) { wall_wall_ = on; }
+  bool wallWallPairs() const { return wall_wall_; }
+
+  /// Counting sort of fluid and wall particles into cells.
+  void sortIntoCells(const ParticleSet<D>& ps) {
+    const long n = static_cast<long>(ps.size());
+    const long nf = static_cast<long>(ps.fluidCount());
+    Vec lo = Vec::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (long i = 0; i < n; ++i) {
+      lo = lo.cwiseMin(ps.x[i]);
+      hi = hi.cwiseMax(ps.x[i]);
+    }
+    if (n == 0) lo = hi = Vec::Zero();
+    grid_.fit(lo, hi);
+    cell_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(grid_.cellOf(ps.x[i]));
+    countingSort(0, nf, fluid_start_, fluid_sorted_);
+    countingSort(nf, n, wall_start_, wall_sorted_);
+  }
+
+  /// Builds the neighbour lists of all particles for the current positions (after sortIntoCells).
+  void buildLists(const ParticleSet<D>& ps) {
+    const long n = static_cast<long>(ps.size());
+    const long nf = static_cast<long>(ps.fluidCount());
+    count_.assign(n, 0);
+    if (stride_ == 0) stride_ = D == 2 ? 48 : 160;
+    for (;;) {
+      list_.resize(static_cast<std::size_t>(n) * stride_);
+      int worst = 0;
+      const double s2 = grid_.support() * grid_.support();
+#pragma omp parallel for schedule(static) reduction(max : worst)
+      for (long i = 0; i < n; ++i) {
+        const bool fluid = i < nf;
+        const Vec xi = ps.x[i];
+        const auto ci = grid_.coords(xi);
+        std::uint32_t* out = &list_[static_cast<std::size_t>(i) * stride_];
+        int k = 0;
+        auto scan = [&](const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& sorted,
+                        long cell) {
+          for (std::uint32_t s = start[cell]; s < start[cell + 1]; ++s) {
+            const std::uint32_t j = sorted[s];
+            if (j == static_cast<std::uint32_t>(i)) continue;
+            const Vec d = grid_.separation(xi, ps.x[j]);
+            if (d.squaredNorm() < s2) {
+              if (k < stride_) out[k] = j;
+              ++k;
+            }
+          }
+        };
+        forEachOffset([&](const std::array<int, D>& off) {
+          const long cell = grid_.neighbourCell(ci, off);
+          if (cell < 0) return;
+          scan(fluid_start_, fluid_sorted_, cell);
+          if (fluid || wall_wall_) scan(wall_start_, wall_sorted_, cell);
+        });
+        count_[i] = k;
+        worst = std::max(worst, k);
+      }
+      if (worst <= stride_) break;
+      stride_ = worst + worst / 4 + 1;  // grow and rebuild
+    }
+  }
+
+  /// Both steps: sort into cells, then build the lists.
+  void update(const ParticleSet<D>& ps) {
+    sortIntoCells(ps);
+    buildLists(ps);
+  }
+
+  int count(std::size_t i) const { return count_[i]; }
+  const std::uint32_t* neighbours(std::size_t i) const { return &list_[i * stride_]; }
+  int stride() const { return stride_; }
+  /// Ordered pairs stored (sum of list lengths).
+  double pairCount(std::size_t first, std::size_t last) const {
+    double s = 0;
+    for (std::size_t i = first; i < last; ++i) s += count_[i];
+    return s;
+  }
+
+  /// Permutation into cell order within the fluid block and within the wall block (for re-sorting).
+  std::vector<std::uint32_t> cellOrder() const {
+    std::vector<std::uint32_t> order(fluid_sorted_);
+    order.insert(order.end(), wall_sorted_.begin(), wall_sorted_.end());
+    return order;
+  }
+
+  double bytesPerParticle() const {
+    return stride_ * sizeof(std::uint32_t) + sizeof(int) + 2 * sizeof(std::uint32_t);
+  }
+
+ private:
+  template <class F>
+  static void forEachOffset(F&& f) {
+    std::array<int, D> off;
+    if constexpr (D == 2) {
+      for (off[1] = -1; off[1] <= 1; ++off[1])
+        for (off[0] = -1; off[0] <= 1; ++off[0]) f(off);
+    } else {
+      for (off[2] = -1; off[2] <= 1; ++off[2])
+        for (off[1] = -1; off[1] <= 1; ++off[1])
+          for (off[0] = -1; off[0] <= 1; ++off[0]) f(off);
+    }
+  }
+
+  void countingSort(long first, long last, std::vector<std::uint32_t>& start,
+                    std::vector<std::uint32_t>& sorted) const {
+    const long nc = grid_.cellCount();
+    start.assign(nc + 1, 0);
+    for (long i = first; i < last; ++i) ++start[cell_[i] + 1];
+    for (long c = 0; c < nc; ++c) start[c + 1] += start[c];
+    sorted.resize(last - first);
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (long i = first; i < last; ++i) sorted[fill[cell_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  CellGrid<D> grid_;
+  bool wall_wall_ = false;
+  std::vector<std::uint32_t> cell_;
+  std::vector<std::uint32_t> fluid_start_, fluid_sorted_, wall_start_, wall_sorted_;
+  int stride_ = 0;
+  std::vector<int> count_;
+  std::vector<std::uint32_t> list_;
+};
+
+}  // namespace splat

@@ -1,0 +1,95 @@
+#pragma once
+// The core pair loop of a step, in gather form (each fluid particle i sums over its neighbours j):
+// momentum, Eq. 2 (symmetric pressure term and the viscous term: the study's stress Eq. 3 or Morris
+// et al. 1997), Monaghan artificial viscosity and artificial stress, gravity; and the continuity
+// rate with the optional delta-SPH density diffusion (Molteni & Colagrossi 2009).
+#include <cmath>
+#include <vector>
+
+#include "neighbour/NeighbourSearch.h"
+#include "physics/HydroSettings.h"
+#include "physics/TaitEos.h"
+
+namespace splat {
+
+template <int D, class K>
+void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K& kernel, const TaitEos& eos,
+                      const HydroSettings<D>& hs, const std::vector<MatD<D>>& tau) {
+  using Vec = VecD<D>;
+  using Mat = MatD<D>;
+  const long nf = static_cast<long>(ps.fluidCount());
+  const auto& grid = ns.grid();
+  const double h = kernel.h();
+  const double eta2 = 0.01 * h * h;
+  const double c0 = eos.soundSpeed();
+  const bool newtonian = hs.viscosity == ViscosityModel::NewtonianStress;
+  const bool morris = hs.viscosity == ViscosityModel::Morris;
+  const bool continuity = hs.density == DensityModel::Continuity;
+  const bool diffusion = continuity && hs.delta > 0.0;
+  const double delta_term = 2.0 * hs.delta * h * c0;
+  const bool av = hs.av_alpha > 0.0 || hs.av_beta > 0.0;
+  const bool as = hs.artificial_stress > 0.0;
+  const double inv_wdx = as ? 1.0 / kernel.W(hs.dx) : 0.0;
+  const std::uint32_t first_wall = static_cast<std::uint32_t>(nf);
+  // Artificial stress R_i = eps |p_i|/rho_i^2 for p_i < 0 (Monaghan 2000, isotropic form).
+  auto stressR = [&](std::size_t j) {
+    const double pj = ps.p[j];
+    return pj < 0.0 ? -hs.artificial_stress * pj / (ps.rho[j] * ps.rho[j]) : 0.0;
+  };
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nf; ++i) {
+    const Vec xi = ps.x[i], vi = ps.v[i];
+    const double rhoi = ps.rho[i], pi_r2 = ps.p[i] / (rhoi * rhoi), mui = ps.mu[i];
+    const double Ri = as ? stressR(i) : 0.0;
+    Mat taui_r2 = Mat::Zero();
+    if (newtonian) taui_r2 = tau[i] / (rhoi * rhoi);
+    Vec acc = hs.gravity;
+    double drho = 0.0;
+    const std::uint32_t* nb = ns.neighbours(i);
+    const int cnt = ns.count(i);
+    for (int k = 0; k < cnt; ++k) {
+      const std::uint32_t j = nb[k];
+      const bool wall = j >= first_wall;
+      const Vec d = grid.separation(xi, ps.x[j]);
+      const double r2 = d.squaredNorm();
+      const double r = std::sqrt(r2);
+      const double F = kernel.gradFactor(r);
+      const Vec gradW = F * d;
+      const double mj = ps.m[j], rhoj = ps.rho[j];
+      // Pressure, Eq. 2: -m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij.
+      double scalar = pi_r2 + ps.p[j] / (rhoj * rhoj);
+      // Physical velocity difference (walls are at rest); the ghost velocity is for viscosity.
+      const Vec vij = wall ? Vec(vi - ps.vwall[j]) : Vec(vi - ps.v[j]);
+      const double vr = vij.dot(d);
+      if (av && vr < 0.0) {
+        const double muij = h * vr / (r2 + eta2);
+        scalar += (-hs.av_alpha * c0 * muij + hs.av_beta * muij * muij) / (0.5 * (rhoi + rhoj));
+      }
+      if (as) {
+        const double f = kernel.W(r) * inv_wdx;
+        const double f2 = f * f;
+        scalar += (Ri + stressR(j)) * f2 * f2;
+      }
+      acc -= (mj * scalar) * gradW;
+      if (!wall || hs.no_slip) {
+        if (newtonian) {
+          // Eq. 2 viscous term: + m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad_i W_ij (wall: tau_j = tau_i).
+          const Mat tj = wall ? Mat(tau[i] / (rhoj * rhoj)) : Mat(tau[j] / (rhoj * rhoj));
+          acc += mj * ((taui_r2 + tj) * gradW);
+        } else if (morris) {
+          // Morris, Fox & Zhu (1997) Eq. 8: m_j (mu_i + mu_j) x_ij . grad W / (rho_i rho_j (r^2 + eta^2)) v_ij.
+          const Vec vg = vi - ps.v[j];
+          acc += (mj * (mui + ps.mu[j]) * F * r2 / (rhoi * rhoj * (r2 + eta2))) * vg;
+        }
+      }
+      if (continuity) {
+        drho += mj * vij.dot(gradW);
+        if (diffusion && !wall) drho += delta_term * (rhoi - rhoj) * (mj / rhoj) * F * r2 / (r2 + eta2);
+      }
+    }
+    ps.a[i] = acc;
+    ps.drho[i] = drho;
+  }
+}
+
+}  // namespace splat

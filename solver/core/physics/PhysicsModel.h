@@ -1,0 +1,67 @@
+#pragma once
+// The extension point of the physics core (docs/architecture.md, "Physics core: extending it").
+// A physics family (heat, phase change, surface tension) is a small type deriving from
+// PhysicsModel<D, K>, chosen by name from the case in ModelFactory, and called by the stepper at
+// fixed points of each step. Calls are virtual once per step; each model runs its own OpenMP pair
+// loop over ctx.neighbours with the kernel inlined (K is a compile-time type), so a model the case
+// does not select costs nothing.
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "case/Case.h"
+#include "neighbour/NeighbourSearch.h"
+#include "output/Frame.h"
+#include "particles/ParticleSet.h"
+#include "physics/TaitEos.h"
+
+namespace splat {
+
+/// Everything a model may read or change during a step.
+template <int D, class K>
+struct ModelContext {
+  ParticleSet<D>& particles;          ///< all fields; models add to particles.a (forces)
+  const NeighbourSearch<D>& search;   ///< neighbour lists of the current positions, grid(), separation()
+  const K& kernel;                    ///< W(r), gradFactor(r): grad_i W_ij = gradFactor(r) x_ij
+  const TaitEos& eos;
+  const Case& cs;
+  double time = 0.0;                  ///< physical time of the current positions
+  double dt = 0.0;                    ///< the step being taken (0 during initialisation)
+  long step = 0;
+};
+
+/// A time-step limit proposed by a model ("thermal", "capillary", ...).
+struct DtLimit {
+  std::string name;
+  double dt = std::numeric_limits<double>::infinity();
+};
+
+template <int D, class K>
+class PhysicsModel {
+ public:
+  using Context = ModelContext<D, K>;
+  virtual ~PhysicsModel() = default;
+  virtual std::string name() const = 0;
+
+  /// Once, after the scene is built: register per-particle fields (particles.addField) and set
+  /// their initial values. Fields named as in the frame contract are exported by that name.
+  virtual void initialise(Context&) {}
+  /// Whether pair lists must contain wall-wall pairs (conduction inside a conducting substrate).
+  virtual bool needsWallWallPairs() const { return false; }
+  /// After density and pressure are known, before walls and forces (phase from energy, viscosity
+  /// ramp into particles.mu, freezing through particles.frozen).
+  virtual void beforeForces(Context&) {}
+  /// After the core forces: add accelerations into particles.a and compute own rates (du/dt).
+  virtual void addForces(Context&) {}
+  /// Advance own state by `dt_part` with the current rates; called twice per step (kick-drift-kick):
+  /// before the drift with the old rates and after addForces with the new ones, dt_part = dt/2.
+  virtual void kick(Context&, double /*dt_part*/) {}
+  /// The model's time-step limit for the current state.
+  virtual DtLimit dtLimit(const Context&) const { return {}; }
+  /// Add the model's reduced quantities (energies, substrate heat, phase fractions).
+  virtual void diagnostics(const Context&, Diagnostics&) const {}
+  /// True when the model says the run is over (e.g. everything solid).
+  virtual bool finished(const Context&) const { return false; }
+};
+
+}  // namespace splat

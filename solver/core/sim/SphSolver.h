@@ -1,0 +1,82 @@
+#pragma once
+// The weakly compressible SPH solver for one dimension D and kernel K (compile-time parameters,
+// one code path). Kick-drift-kick (velocity Verlet) time integration, adaptive or fixed dt.
+// Step: kick(dt/2) -> drift -> neighbours -> density -> EOS -> models.beforeForces -> walls ->
+// viscous stress -> momentum -> models.addForces -> kick(dt/2).
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "neighbour/NeighbourSearch.h"
+#include "physics/HydroSettings.h"
+#include "physics/PhysicsModel.h"
+#include "physics/TaitEos.h"
+#include "scene/SceneBuilder.h"
+#include "sim/Simulation.h"
+#include "time/TimeStepControl.h"
+
+namespace splat {
+
+template <int D, class K>
+class SphSolver final : public Simulation {
+ public:
+  using Vec = VecD<D>;
+  using Model = PhysicsModel<D, K>;
+  using Context = ModelContext<D, K>;
+
+  /// The case's own scene.
+  explicit SphSolver(const Case& c);
+  /// A scene built elsewhere (validation tests); `configure` may make grid axes periodic.
+  SphSolver(const Case& c, Scene<D> scene, const std::function<void(CellGrid<D>&)>& configure = {});
+
+  void step() override;
+  double time() const override { return time_; }
+  long stepCount() const override { return steps_; }
+  double lastDt() const override { return last_dt_; }
+  bool finished() const override;
+  Frame frame() const override;
+  Diagnostics diagnostics() const override;
+  DtStatistics dtStatistics() const override { return control_.statistics(); }
+  RunEstimate estimate() const override;
+  double pairEvaluations() const override { return pair_evaluations_; }
+
+  // For tests and the benchmark driver.
+  const ParticleSet<D>& particles() const { return ps_; }
+  ParticleSet<D>& particles() { return ps_; }
+  const K& kernel() const { return kernel_; }
+  const TaitEos& eos() const { return eos_; }
+  const NeighbourSearch<D>& search() const { return search_; }
+  /// The dt the next step would take and the limit that governs it.
+  std::pair<double, std::string> nextDt() const;
+  /// Recomputes forces for the current state (after a test edits particles).
+  void refresh() { evaluate(); }
+
+ private:
+  void setUp(Scene<D> scene);
+  void initialiseThermalFields(const std::vector<double>& temperature);
+  void evaluate();
+  void kick(double dt_half);
+  Context context(double dt);
+
+  Case case_;
+  K kernel_;
+  HydroSettings<D> hs_;
+  TaitEos eos_;
+  ParticleSet<D> ps_;
+  NeighbourSearch<D> search_;
+  TimeStepControl control_;
+  std::vector<std::unique_ptr<Model>> models_;
+  std::vector<MatD<D>> tau_;
+  std::vector<double> drho_old_;
+  bool moving_walls_ = false;
+  double time_ = 0.0, last_dt_ = 0.0;
+  long steps_ = 0;
+  double pair_evaluations_ = 0.0;
+  double max_speed_ = 0.0, max_accel_ = 0.0, max_nu_ = 0.0;
+};
+
+/// The sound speed of a case: numerics.sound_speed, or 10 x the largest of the initial speeds and
+/// sqrt(2 |g| H) (H: the fluid's height). Throws CaseError when the scene has no speed scale.
+double resolveSoundSpeed(const Case& c, double max_initial_speed, double fluid_height);
+
+}  // namespace splat

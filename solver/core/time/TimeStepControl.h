@@ -1,0 +1,95 @@
+#pragma once
+// Adaptive time step: the minimum of the CFL, viscous, force and model (capillary, thermal) limits,
+// or the fixed dt; records which limit governed and a log-spaced histogram of dt (run.json).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "case/Case.h"
+#include "sim/Simulation.h"
+
+namespace splat {
+
+/// The quantities the core's limits need.
+struct DtInputs {
+  double h = 0.0;
+  double sound_speed = 0.0;
+  double max_speed = 0.0;
+  double max_acceleration = 0.0;
+  double max_kinematic_viscosity = 0.0;  ///< 0 when viscosity is off
+};
+
+class TimeStepControl {
+ public:
+  explicit TimeStepControl(const TimeSpec& t) : spec_(t) {
+    // 8 bins per decade from 1e-15 s to 1e3 s; the reported histogram trims empty ends.
+    for (int k = 0; k <= 18 * 8; ++k) edges_.push_back(std::pow(10.0, -15.0 + k / 8.0));
+    counts_.assign(edges_.size() - 1, 0);
+  }
+
+  /// The core limits (cfl, viscous, force) as name -> dt.
+  std::vector<std::pair<std::string, double>> coreLimits(const DtInputs& in) const {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<std::string, double>> l;
+    l.emplace_back("cfl", spec_.cfl * in.h / (in.sound_speed + in.max_speed));
+    l.emplace_back("viscous", in.max_kinematic_viscosity > 0
+                                  ? spec_.viscous_coefficient * in.h * in.h / in.max_kinematic_viscosity
+                                  : inf);
+    l.emplace_back("force", in.max_acceleration > 0
+                                ? spec_.force_coefficient * std::sqrt(in.h / in.max_acceleration)
+                                : inf);
+    return l;
+  }
+
+  /// Picks dt from the limits (or the fixed dt), clamped by max_dt; returns it with its governing name.
+  std::pair<double, std::string> choose(const std::vector<std::pair<std::string, double>>& limits) const {
+    if (spec_.mode == TimeStepMode::Fixed) return {spec_.dt, "fixed"};
+    std::pair<double, std::string> best{std::numeric_limits<double>::infinity(), "cfl"};
+    for (const auto& [name, dt] : limits)
+      if (dt < best.first) best = {dt, name};
+    if (spec_.max_dt > 0 && spec_.max_dt < best.first) best = {spec_.max_dt, "max_dt"};
+    return best;
+  }
+
+  void record(double dt, const std::string& governing) {
+    ++steps_;
+    sum_ += dt;
+    min_ = std::min(min_, dt);
+    max_ = std::max(max_, dt);
+    ++governing_[governing];
+    const auto it = std::upper_bound(edges_.begin(), edges_.end(), dt);
+    long bin = static_cast<long>(it - edges_.begin()) - 1;
+    bin = std::clamp(bin, 0L, static_cast<long>(counts_.size()) - 1);
+    ++counts_[bin];
+  }
+
+  DtStatistics statistics() const {
+    DtStatistics s;
+    s.steps = steps_;
+    s.min = steps_ ? min_ : 0.0;
+    s.max = steps_ ? max_ : 0.0;
+    s.mean = steps_ ? sum_ / steps_ : 0.0;
+    s.governing = governing_;
+    std::size_t first = 0, last = counts_.size();
+    while (first < last && counts_[first] == 0) ++first;
+    while (last > first && counts_[last - 1] == 0) --last;
+    if (first < last) {
+      s.histogram_edges.assign(edges_.begin() + first, edges_.begin() + last + 1);
+      s.histogram_counts.assign(counts_.begin() + first, counts_.begin() + last);
+    }
+    return s;
+  }
+
+ private:
+  TimeSpec spec_;
+  std::vector<double> edges_;
+  std::vector<long> counts_;
+  std::map<std::string, long> governing_;
+  long steps_ = 0;
+  double sum_ = 0.0, min_ = std::numeric_limits<double>::infinity(), max_ = 0.0;
+};
+
+}  // namespace splat

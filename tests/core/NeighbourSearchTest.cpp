@@ -1,0 +1,83 @@
+// Neighbour search against brute force on random sets (fixed seeds, 2D and 3D, walls, periodic).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "neighbour/NeighbourSearch.h"
+
+namespace splat {
+namespace {
+
+template <int D>
+ParticleSet<D> randomSet(int nfluid, int nwall, double box, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, box);
+  ParticleSet<D> ps;
+  for (int k = 0; k < nfluid + nwall; ++k) {
+    VecD<D> x;
+    for (int a = 0; a < D; ++a) x[a] = u(rng);
+    ps.add(k < nfluid ? ParticleKind::Fluid : ParticleKind::Wall, x, VecD<D>::Zero(), 1.0, 1.0, 0.0);
+  }
+  return ps;
+}
+
+template <int D>
+void compareWithBruteForce(bool periodic, bool wall_wall, unsigned seed) {
+  const double box = 1.0, support = 0.13;
+  ParticleSet<D> ps = randomSet<D>(D == 2 ? 1500 : 3000, D == 2 ? 500 : 1000, box, seed);
+  NeighbourSearch<D> ns(support);
+  if (periodic) ns.grid().setPeriodic(0, 0.0, box);
+  ns.setWallWallPairs(wall_wall);
+  ns.update(ps);
+  const std::size_t n = ps.size(), nf = ps.fluidCount();
+  long total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::set<std::uint32_t> expected, found;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      if (i >= nf && j >= nf && !wall_wall) continue;
+      VecD<D> d = ps.x[i] - ps.x[j];
+      if (periodic) d[0] -= box * std::round(d[0] / box);
+      if (d.norm() < support) expected.insert(static_cast<std::uint32_t>(j));
+    }
+    for (int k = 0; k < ns.count(i); ++k) found.insert(ns.neighbours(i)[k]);
+    ASSERT_EQ(found.size(), static_cast<std::size_t>(ns.count(i))) << "duplicate neighbour of " << i;
+    ASSERT_EQ(found, expected) << "particle " << i;
+    total += ns.count(i);
+  }
+  EXPECT_GT(total, 10L * static_cast<long>(n));  // the test is not vacuous
+}
+
+TEST(NeighbourSearch, MatchesBruteForce2D) { compareWithBruteForce<2>(false, false, 1u); }
+TEST(NeighbourSearch, MatchesBruteForce3D) { compareWithBruteForce<3>(false, false, 2u); }
+TEST(NeighbourSearch, MatchesBruteForceWallWall2D) { compareWithBruteForce<2>(false, true, 3u); }
+TEST(NeighbourSearch, MatchesBruteForcePeriodic2D) { compareWithBruteForce<2>(true, false, 4u); }
+TEST(NeighbourSearch, MatchesBruteForcePeriodic3D) { compareWithBruteForce<3>(true, true, 5u); }
+
+TEST(NeighbourSearch, CellOrderKeepsBlocksAndIds) {
+  ParticleSet<2> ps = randomSet<2>(800, 200, 1.0, 7u);
+  const int f = ps.addField("Temperature");
+  for (std::size_t i = 0; i < ps.size(); ++i) ps.fields.values(f)[i] = 1000.0 + ps.id[i];
+  NeighbourSearch<2> ns(0.1);
+  ns.update(ps);
+  const auto order = ns.cellOrder();
+  std::vector<VecD<2>> before(ps.x);
+  ps.permute(order);
+  ASSERT_EQ(ps.fluidCount(), 800u);
+  std::set<std::int64_t> fluid_ids;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    EXPECT_EQ(ps.x[i], before[ps.id[i]]);                        // positions travel with ids
+    EXPECT_EQ(ps.fields.values(f)[i], 1000.0 + ps.id[i]);        // registered fields too
+    if (i < 800) fluid_ids.insert(ps.id[i]);
+  }
+  EXPECT_EQ(fluid_ids.size(), 800u);
+  EXPECT_LT(*fluid_ids.rbegin(), 800);  // the fluid block keeps the fluid particles
+  // Cell order: the cell index never decreases along the fluid block.
+  const auto& g = ns.grid();
+  for (std::size_t i = 1; i < 800; ++i) EXPECT_LE(g.cellOf(ps.x[i - 1]), g.cellOf(ps.x[i]));
+}
+
+}  // namespace
+}  // namespace splat
