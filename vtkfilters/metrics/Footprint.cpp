@@ -97,7 +97,7 @@ Footprint footprint3D(const ParticleSet& set, const std::vector<std::size_t>& me
   f.minorAxis = 2.0 * b;
   f.aspectRatio = b > 0.0 ? a / b : std::numeric_limits<double>::infinity();
   double angle = 0.5 * std::atan2(2.0 * cuv, cuu - cvv) * 180.0 / kPi;  // in (-90, 90]
-  if (angle <= -90.0) angle += 180.0;
+  if (angle <= -90.0 + 1e-9) angle += 180.0;
   f.majorAxisAngleDeg = angle;
   f.maxThickness = topMax;
   f.meanThickness = columns ? topSum / static_cast<double>(columns) : 0.0;

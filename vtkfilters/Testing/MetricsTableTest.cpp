@@ -1,0 +1,76 @@
+// The summary keys and the CSV form of a metrics table.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "metrics/MetricsTable.h"
+#include "metrics/SplatMetrics.h"
+
+namespace splat::metrics {
+namespace {
+
+MetricsRow row(double t, double D, int liquid, int mushy, double ejected, bool splashed) {
+  MetricsRow r;
+  r.time = t;
+  r.footprint.effectiveDiameter = D;
+  r.flatteningRatio = D / 10.0;
+  r.footprint.aspectRatio = 1.25;
+  r.phases.liquidCount = static_cast<std::size_t>(liquid);
+  r.phases.mushyCount = static_cast<std::size_t>(mushy);
+  r.fragments.ejectedMassFraction = ejected;
+  r.fragments.splashed = splashed;
+  r.fragments.ejecta = splashed ? 2 : 0;
+  r.front.mean = std::numeric_limits<double>::quiet_NaN();
+  return r;
+}
+
+MetricsTable tableOf(const std::vector<MetricsRow>& rows) {
+  MetricsTable t;
+  t.names = metricsColumnNames();
+  for (const auto& r : rows) {
+    std::vector<double> v;
+    for (const auto& c : metricsColumns(r)) v.push_back(c.second);
+    t.rows.push_back(v);
+  }
+  return t;
+}
+
+TEST(MetricsTable, SummaryHasTheRequiredKeysAndValues) {
+  const MetricsTable t = tableOf({row(0.0, 10, 5, 0, 0.0, false), row(1e-5, 14, 2, 3, 0.03, true),
+                                  row(2e-5, 12, 0, 0, 0.005, false), row(3e-5, 12, 0, 0, 0.005, false)});
+  const nlohmann::json s = summarize(t);
+  for (const char* key : {"flattening_ratio_final", "flattening_ratio_max", "aspect_ratio_final", "splashed",
+                          "ejected_mass_fraction", "fragments", "solidification_time", "front_height_final"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_DOUBLE_EQ(s["flattening_ratio_final"].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(s["flattening_ratio_max"].get<double>(), 1.4);
+  EXPECT_TRUE(s["splashed"].get<bool>());  // splashed at some frame
+  EXPECT_DOUBLE_EQ(s["ejected_mass_fraction"].get<double>(), 0.005);
+  EXPECT_DOUBLE_EQ(s["ejected_mass_fraction_max"].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(s["solidification_time"].get<double>(), 2e-5);
+  EXPECT_TRUE(s["front_height_final"].is_null());
+}
+
+TEST(MetricsTable, SolidificationTimeIsNullWhenLiquidRemains) {
+  const nlohmann::json s = summarize(tableOf({row(0.0, 10, 5, 0, 0.0, false), row(1e-5, 12, 0, 1, 0.0, false)}));
+  EXPECT_TRUE(s["solidification_time"].is_null());
+  EXPECT_FALSE(s["splashed"].get<bool>());
+}
+
+TEST(MetricsTable, CsvHasTheHeaderAndEmptyFieldsForNaN) {
+  std::ostringstream out;
+  writeCsv(tableOf({row(0.5, 10, 5, 0, 0.0, false)}), out);
+  std::istringstream in(out.str());
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  EXPECT_EQ(header.rfind("Time,Step,EffectiveDiameter,FlatteningRatio,", 0), 0u);
+  EXPECT_EQ(line.rfind("0.5,0,10,1,", 0), 0u);
+  EXPECT_NE(line.find(",,"), std::string::npos);  // NaN front heights
+  EXPECT_THROW(summarize(MetricsTable{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace splat::metrics
