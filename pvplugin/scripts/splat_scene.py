@@ -62,7 +62,7 @@ class Scene:
         self.plugin = None
         if plugin:
             try:
-                pv.LoadPlugin(plugin, remote=False, ns=globals())
+                pv.LoadPlugin(plugin, remote=False)
                 self.plugin = plugin
             except Exception as e:  # ParaView raises RuntimeError with its own message
                 if args.plugin:
