@@ -23,7 +23,7 @@
 #include "physics/PhysicsModel.h"
 #include "physics/heat/HeatPairs.h"
 #include "physics/heat/ThermalFields.h"
-#include "physics/heat/ViscousStress.h"
+#include "physics/ViscousStress.h"
 #include "physics/phase/EnthalpyRule.h"
 
 namespace splat {
@@ -109,14 +109,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   }
 
   void diagnostics(const Context& ctx, Diagnostics& d) const override {
-    const auto& ps = ctx.particles;
-    const auto& u = ps.fields.values(f_.u);
-    double U = 0.0;
-    for (std::size_t i = 0; i < ps.fluidCount(); ++i) U += ps.m[i] * u[i];
-    const double Q = substrateHeat(ps);
-    d.internal_energy += U;
-    d.substrate_heat += Q;
-    d.total_energy += U + Q;
+    // The core sums kinetic and internal energy (InternalEnergy) and total = kinetic + internal + this.
+    d.substrate_heat += substrateHeat(ctx.particles);
   }
 
   /// Heat taken by the substrate since initialise, J (per unit depth in 2D).

@@ -7,11 +7,12 @@
 //    is released again;
 //  - an optional mushy-zone viscosity ramp mu = mu_l F^(1 - f), F = physics.mushy_viscosity_factor;
 //  - the run is finished once no droplet particle is liquid or mushy (physics.stop_when_solid);
-//  - mass fractions of the three phases go into the diagnostics.
+//  (the core's diagnostics sum the mass fractions of the three phases from the Phase field).
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "common/Error.h"
 #include "physics/PhysicsModel.h"
 #include "physics/heat/ThermalFields.h"
 #include "physics/phase/EnthalpyRule.h"
@@ -44,18 +45,6 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     for (std::size_t i = 0; i < ctx.particles.fluidCount(); ++i)
       if (ph[i] != static_cast<double>(Phase::Solid)) return false;
     return ctx.particles.fluidCount() > 0;
-  }
-
-  void diagnostics(const Context& ctx, Diagnostics& d) const override {
-    const auto& ps = ctx.particles;
-    const auto& ph = ps.fields.values(f_.phase);
-    double m[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < ps.fluidCount(); ++i) m[static_cast<int>(ph[i])] += ps.m[i];
-    const double total = m[0] + m[1] + m[2];
-    if (total <= 0.0) return;
-    d.solid_fraction = m[0] / total;
-    d.mushy_fraction = m[1] / total;
-    d.liquid_fraction = m[2] / total;
   }
 
  private:

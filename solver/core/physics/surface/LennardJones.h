@@ -1,0 +1,82 @@
+#pragma once
+// The study's Lennard-Jones surface tension, Eqs. 4-5: the potential field
+//   phi_i = sum_{j, r < r_c} 4 eps [(s_r/r)^12 - (s_r/r)^6],  s_r = lj_sigma_ratio dx, r_c = lj_cutoff_ratio h,
+// and the force f_i = -grad phi_i, here in the symmetric (momentum-conserving) SPH form
+//   f_i = -sum_j (V_i phi_i + V_j phi_j) grad_i W_ij,  V = m/rho,  a_i = f_i/m_i.
+// Wall neighbours enter phi_i with the factor substrate.adhesion and take phi_j = phi_i.
+// epsilon is given directly or derived from material.surface_tension through the calibration
+// (physics card item 4: the potential is strongly repulsive at nearest neighbours, minimum at 1.12 s_r).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "physics/PhysicsModel.h"
+#include "physics/surface/PairForces.h"
+#include "physics/surface/SurfaceStrength.h"
+
+namespace splat {
+
+template <int D, class K>
+class LennardJones final : public PhysicsModel<D, K> {
+ public:
+  using Context = ModelContext<D, K>;
+  using Vec = VecD<D>;
+
+  explicit LennardJones(const Case& c)
+      : sigma_r_(c.physics.lj_sigma_ratio * c.numerics.spacing),
+        cutoff_(c.physics.lj_cutoff_ratio * c.smoothingLength()), adhesion_(c.substrate.adhesion),
+        coef_(c.time.capillary_coefficient), rho0_(c.material.density), h_(c.smoothingLength()),
+        st_(resolveSurfaceStrength(c, 0.0)) {}
+
+  std::string name() const override { return "surface/lennard_jones"; }
+  const SurfaceStrength& strength() const { return st_; }
+
+  void addForces(Context& ctx) override {
+    auto& ps = ctx.particles;
+    const long nf = static_cast<long>(ps.fluidCount());
+    const auto& grid = ctx.search.grid();
+    const double eps = st_.strength, rc2 = cutoff_ * cutoff_;
+    phi_.assign(nf, 0.0);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nf; ++i) {
+      double phi = 0.0;
+      const std::uint32_t* nb = ctx.search.neighbours(i);
+      for (int k = 0; k < ctx.search.count(i); ++k) {
+        const std::uint32_t j = nb[k];
+        const double r2 = grid.separation(ps.x[i], ps.x[j]).squaredNorm();
+        if (r2 >= rc2) continue;
+        const double e = ljPotential(std::sqrt(r2), sigma_r_, eps);
+        phi += static_cast<long>(j) >= nf ? adhesion_ * e : e;
+      }
+      phi_[i] = phi;
+    }
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nf; ++i) {
+      const double Vphi_i = ps.m[i] / ps.rho[i] * phi_[i];
+      Vec f = Vec::Zero();
+      const std::uint32_t* nb = ctx.search.neighbours(i);
+      for (int k = 0; k < ctx.search.count(i); ++k) {
+        const std::uint32_t j = nb[k];
+        const Vec d = grid.separation(ps.x[i], ps.x[j]);
+        const Vec gradW = ctx.kernel.gradFactor(d.norm()) * d;
+        const bool wall = static_cast<long>(j) >= nf;
+        const double Vj = ps.m[j] / ps.rho[j];
+        const double w = wall ? adhesion_ * (Vphi_i + Vj * phi_[i]) : Vphi_i + Vj * phi_[j];
+        f -= w * gradW;
+      }
+      ps.a[i] += f / ps.m[i];
+    }
+  }
+
+  DtLimit dtLimit(const Context&) const override {
+    if (!(st_.sigma > 0)) return {"capillary", std::numeric_limits<double>::infinity()};
+    return {"capillary", coef_ * std::sqrt(rho0_ * h_ * h_ * h_ / (2.0 * kPi * st_.sigma))};
+  }
+
+ private:
+  double sigma_r_, cutoff_, adhesion_, coef_, rho0_, h_;
+  SurfaceStrength st_;
+  std::vector<double> phi_;
+};
+
+}  // namespace splat

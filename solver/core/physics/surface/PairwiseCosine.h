@@ -1,0 +1,66 @@
+#pragma once
+// Tartakovsky & Meakin (2005) pairwise surface-tension force (PairForces.h), the calibrated
+// alternative to the study's LJ force: a_i += (1/m_i) sum_j s_ij cos(3 pi r/(2R)) x_ij/r, r < R,
+// with s_ij = s between fluid particles and adhesion x s between fluid and wall (substrate.adhesion
+// sets the wetting). Momentum-conserving between fluid particles.
+#include <cmath>
+#include <string>
+
+#include "physics/PhysicsModel.h"
+#include "physics/surface/PairForces.h"
+#include "physics/surface/SurfaceStrength.h"
+
+namespace splat {
+
+template <int D, class K>
+class PairwiseCosine final : public PhysicsModel<D, K> {
+ public:
+  using Context = ModelContext<D, K>;
+  using Vec = VecD<D>;
+
+  explicit PairwiseCosine(const Case& c)
+      : range_(c.physics.lj_cutoff_ratio * c.smoothingLength()), adhesion_(c.substrate.adhesion),
+        coef_(c.time.capillary_coefficient), rho0_(c.material.density), h_(c.smoothingLength()) {
+    if (range_ > 2.0 * c.smoothingLength() * (1.0 + 1e-12))
+      throw CaseError(c.source_file, 0, "physics.lj_cutoff_ratio",
+                      "the pair force range must lie within the kernel support (at most 2)");
+    st_ = resolveSurfaceStrength(c, cosineContinuumSigma(D, range_, c.numerics.spacing));
+  }
+
+  std::string name() const override { return "surface/pairwise_cosine"; }
+  const SurfaceStrength& strength() const { return st_; }
+
+  void addForces(Context& ctx) override {
+    auto& ps = ctx.particles;
+    const long nf = static_cast<long>(ps.fluidCount());
+    const auto& grid = ctx.search.grid();
+    const double s = st_.strength, R = range_, R2 = R * R;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nf; ++i) {
+      Vec f = Vec::Zero();
+      const std::uint32_t* nb = ctx.search.neighbours(i);
+      const int cnt = ctx.search.count(i);
+      for (int k = 0; k < cnt; ++k) {
+        const std::uint32_t j = nb[k];
+        const Vec d = grid.separation(ps.x[i], ps.x[j]);
+        const double r2 = d.squaredNorm();
+        if (r2 >= R2) continue;
+        const double r = std::sqrt(r2);
+        const double sij = static_cast<long>(j) >= nf ? adhesion_ * s : s;
+        f += (sij * cosinePairForce(r, R) / r) * d;
+      }
+      ps.a[i] += f / ps.m[i];
+    }
+  }
+
+  DtLimit dtLimit(const Context&) const override {
+    if (!(st_.sigma > 0)) return {"capillary", std::numeric_limits<double>::infinity()};
+    return {"capillary", coef_ * std::sqrt(rho0_ * h_ * h_ * h_ / (2.0 * kPi * st_.sigma))};
+  }
+
+ private:
+  double range_, adhesion_, coef_, rho0_, h_;
+  SurfaceStrength st_;
+};
+
+}  // namespace splat

@@ -1,0 +1,42 @@
+#pragma once
+// The strength of a pairwise surface-tension force (s of the cosine force, epsilon of LJ) for a case:
+//  - physics.lj_epsilon_source = direct: physics.lj_epsilon as given (sigma follows from the
+//    calibration when there is one, else from the continuum estimate, else unknown);
+//  - calibrated: material.surface_tension / C, C from physics.calibration_file (CalibrationFile.h)
+//    at the case's spacing, or, without a file, the model's continuum estimate where it has one.
+#include <string>
+
+#include "case/Case.h"
+#include "common/Error.h"
+#include "physics/surface/CalibrationFile.h"
+
+namespace splat {
+
+struct SurfaceStrength {
+  double strength = 0.0;   ///< s (N in 3D, N/m in 2D) or epsilon (J, J/m in 2D)
+  double sigma = 0.0;      ///< the surface tension it gives, N/m (0: unknown)
+  std::string source;      ///< "calibration file ...", "continuum estimate", "direct"
+};
+
+/// continuum_C: sigma per unit strength from theory (0 when the model has none).
+inline SurfaceStrength resolveSurfaceStrength(const Case& c, double continuum_C) {
+  const std::string path = calibrationPath(c);
+  double C = continuum_C;
+  std::string from = "continuum estimate";
+  if (!path.empty()) {
+    C = findRelation(c, path).sigmaPerStrengthAt(c.numerics.spacing);
+    from = "calibration file " + path;
+  }
+  if (c.physics.lj_epsilon_source == LjEpsilonSource::Direct) {
+    if (!(c.physics.lj_epsilon > 0))
+      throw CaseError(c.source_file, 0, "physics.lj_epsilon", "must be > 0 when lj_epsilon_source = \"direct\"");
+    return {c.physics.lj_epsilon, C > 0 ? C * c.physics.lj_epsilon : 0.0, "direct"};
+  }
+  if (!(C > 0))
+    throw CaseError(c.source_file, 0, "physics.calibration_file",
+                    std::string("surface_tension = \"") + surfaceModelKey(c.physics.surface_tension) +
+                        "\" needs a calibration file (splatsph calibrate) or lj_epsilon_source = \"direct\"");
+  return {c.material.surface_tension / C, c.material.surface_tension, from};
+}
+
+}  // namespace splat
