@@ -6,6 +6,7 @@ add_library(splat_core
   case/Dimensionless.cpp
   scene/SceneBuilder.cpp
   physics/ModelFactory.cpp
+  physics/surface/CalibrationFile.cpp
   sim/MakeSimulation.cpp
   sim/SphSolver2D.cpp
   sim/SphSolver3D.cpp

@@ -4,24 +4,24 @@
 #include "kernel/CubicSpline.h"
 #include "kernel/WendlandC2.h"
 #include "kernel/WendlandC4.h"
+#include "physics/heat/EnergyEquation.h"
+#include "physics/phase/EnthalpyPhase.h"
+#include "physics/surface/LennardJones.h"
+#include "physics/surface/PairwiseCosine.h"
 
 namespace splat {
 
 template <int D, class K>
 std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
   std::vector<std::unique_ptr<PhysicsModel<D, K>>> models;
-  // Heat, phase and surface tension arrive with the thermal engineer's models (issue 4): until a
-  // family is implemented here, selecting it is an error rather than a silent no-op.
-  const std::string file = c.source_file;
-  if (c.physics.heat != HeatModel::None)
-    throw CaseError(file, 0, "physics.heat",
-                    "heat transfer is not implemented in this build yet; set physics.heat = \"none\"");
-  if (c.physics.phase != PhaseModelType::None)
-    throw CaseError(file, 0, "physics.phase",
-                    "phase change is not implemented in this build yet; set physics.phase = \"none\"");
-  if (c.physics.surface_tension != SurfaceTensionModel::None)
-    throw CaseError(file, 0, "physics.surface_tension",
-                    "surface tension is not implemented in this build yet; set physics.surface_tension = \"none\"");
+  // Order = call order: energy first (it updates T, f, Phase in its kick), then the phase rule
+  // (freezing, mushy viscosity in beforeForces), then surface tension (forces only).
+  if (c.physics.heat != HeatModel::None) models.push_back(std::make_unique<EnergyEquation<D, K>>(c));
+  if (c.physics.phase == PhaseModelType::Enthalpy) models.push_back(std::make_unique<EnthalpyPhase<D, K>>(c));
+  if (c.physics.surface_tension == SurfaceTensionModel::PairwiseCosine)
+    models.push_back(std::make_unique<PairwiseCosine<D, K>>(c));
+  if (c.physics.surface_tension == SurfaceTensionModel::LennardJones)
+    models.push_back(std::make_unique<LennardJones<D, K>>(c));
   return models;
 }
 
