@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkProbeFilter.h"
 #include "vtkSPHCubicKernel.h"
 #include "vtkSPHInterpolator.h"
 
@@ -137,10 +138,15 @@ PhaseFrontResult computePhaseFront(const ParticleSet& local, vtkMultiProcessCont
   contour->SetValue(0, options.level);
   contour->ComputeScalarsOn();
   contour->Update();
+  // The 2D contour does not carry the other arrays: probe the Shepard sum at the front points.
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputConnection(contour->GetOutputPort());
+  probe->SetSourceData(grid);
+  probe->Update();
   vtkNew<vtkPolyData> iso;
-  iso->ShallowCopy(contour->GetOutput());
-  if (!iso->GetPointData()->GetArray("ShepardSum"))
-    throw FrameError("contour lost the ShepardSum array");
+  iso->ShallowCopy(probe->GetOutput());
+  if (iso->GetNumberOfPoints() > 0 && !iso->GetPointData()->GetArray("ShepardSum"))
+    throw FrameError("phase front: probing the Shepard sum failed");
   iso->GetPointData()->SetActiveScalars("ShepardSum");
   vtkNew<vtkClipPolyData> clip;  // keep the front inside the fluid, drop the free surface
   clip->SetInputData(iso);

@@ -9,3 +9,13 @@ add_executable(splat_metrics_tests
 target_link_libraries(splat_metrics_tests PRIVATE splat_metrics GTest::gtest GTest::gtest_main)
 splat_warnings(splat_metrics_tests)
 gtest_discover_tests(splat_metrics_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+if(SPLAT_WITH_VTK)
+  add_executable(splat_filters_tests
+    SplatFiltersTest.cpp
+  )
+  target_link_libraries(splat_filters_tests PRIVATE SplatSPH::SplatFilters splat_metrics
+    VTK::CommonDataModel GTest::gtest GTest::gtest_main)
+  splat_warnings(splat_filters_tests)
+  gtest_discover_tests(splat_filters_tests PROPERTIES LABELS vtk DISCOVERY_TIMEOUT 60)
+endif()
