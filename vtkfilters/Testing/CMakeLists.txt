@@ -12,10 +12,11 @@ gtest_discover_tests(splat_metrics_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 
 if(SPLAT_WITH_VTK)
   add_executable(splat_filters_tests
+    MetricsOverTimeTest.cpp
     SplatFiltersTest.cpp
   )
-  target_link_libraries(splat_filters_tests PRIVATE SplatSPH::SplatFilters splat_metrics
-    VTK::CommonDataModel GTest::gtest GTest::gtest_main)
+  target_link_libraries(splat_filters_tests PRIVATE SplatSPH::SplatFilters splat_metrics splat_metrics_command
+    VTK::CommonDataModel VTK::IOXML ParaView::VTKExtensionsIOCore GTest::gtest GTest::gtest_main)
   splat_warnings(splat_filters_tests)
   gtest_discover_tests(splat_filters_tests PROPERTIES LABELS vtk DISCOVERY_TIMEOUT 60)
 endif()

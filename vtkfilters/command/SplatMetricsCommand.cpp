@@ -10,6 +10,8 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
 #include "vtkPVDReader.h"
 #include "vtkSplatMetrics.h"
@@ -80,7 +82,10 @@ int runMetricsCommand(const std::string& input, const std::string& csv, const st
     pvd->SetFileName(input.c_str());
     errors.watch(pvd);
     pvd->UpdateInformation();
-    if (!errors.text.empty() || pvd->GetNumberOfTimeSteps() < 1)
+    vtkInformation* info = pvd->GetOutputInformation(0);
+    const int steps = info && info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
+                          ? info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) : 0;
+    if (!errors.text.empty() || steps < 1)
       throw MetricsInputError("metrics: '" + input + "' is not a readable .pvd series" +
                               (errors.text.empty() ? " (no time steps)" : ": " + errors.text));
     metricsFilter->SetInputConnection(pvd->GetOutputPort());

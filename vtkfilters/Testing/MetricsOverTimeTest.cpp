@@ -1,0 +1,138 @@
+// vtkSplatMetrics over time on a synthetic .pvd series, and `splatsph metrics` (runMetricsCommand).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "vtkPVDReader.h"
+#include "vtkSplatMetrics.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include "FilterTestUtilities.h"
+#include "SplatMetricsCommand.h"
+#include "SyntheticFrame.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace splat::testing;
+
+constexpr double dx = 1e-6;
+const double kTimes[3] = {0.0, 1.0e-6, 2.5e-6};  // uneven on purpose
+const double kRadii[3] = {10 * dx, 13 * dx, 15 * dx};
+
+// Three frames: a growing disk, liquid, then with a solid bottom layer, then all solid.
+fs::path writeSeries(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("splat_metrics_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir / "frames");
+  std::ofstream pvd(dir / (name + ".pvd"));
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  for (int f = 0; f < 3; ++f) {
+    splat::metrics::ParticleSet s;
+    s.info = frameInfo(3, dx, 20 * dx);
+    s.info.time = 99.0;  // the .pvd time wins over the field data
+    s.info.step = 100 * f;
+    addEllipse(s, kRadii[f], kRadii[f], 0.0, 1, 0.0, 0.0, f == 0 ? 2 : 0);
+    addEllipse(s, kRadii[f], kRadii[f], 0.0, 1, 0.0, 0.0, f == 2 ? 0 : 2);
+    // the second call duplicates the layer in place: lift it one spacing
+    for (std::size_t i = s.size() / 2; i < s.size(); ++i) s.position[3 * i + 2] += dx;
+    char file[64];
+    std::snprintf(file, sizeof file, "frames/%s_%06d.vtp", name.c_str(), f);
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetInputData(makeFrame(s));
+    w->SetFileName((dir / file).string().c_str());
+    w->SetDataModeToAppended();
+    w->SetCompressorTypeToZLib();
+    EXPECT_EQ(w->Write(), 1);
+    pvd << "    <DataSet timestep=\"" << kTimes[f] << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+  }
+  pvd << "  </Collection>\n</VTKFile>\n";
+  return dir / (name + ".pvd");
+}
+
+TEST(SplatMetricsOverTime, OneRowPerStepWithExactTimesAndSpreadingSpeed) {
+  const fs::path pvd = writeSeries("overtime");
+  vtkNew<vtkPVDReader> reader;
+  reader->SetFileName(pvd.string().c_str());
+  vtkNew<vtkSplatMetrics> f;
+  f->SetController(nullptr);
+  f->SetInputConnection(reader->GetOutputPort());
+  f->OverTimeOn();
+  f->Update();
+  vtkTable* t = f->GetOutput();
+  ASSERT_EQ(t->GetNumberOfRows(), 3);
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_DOUBLE_EQ(cell(t, "Time", r), kTimes[r]);
+    EXPECT_EQ(cell(t, "Step", r), 100.0 * r);
+    EXPECT_NEAR(cell(t, "EffectiveDiameter", r), 2 * kRadii[r], 0.03 * 2 * kRadii[r]);
+  }
+  EXPECT_TRUE(std::isnan(cell(t, "SpreadingSpeed", 0)));
+  const double expected = (cell(t, "EffectiveDiameter", 2) - cell(t, "EffectiveDiameter", 1)) / 1.5e-6;
+  EXPECT_NEAR(cell(t, "SpreadingSpeed", 2), expected, 1e-9 * std::abs(expected));
+  EXPECT_NEAR(cell(t, "FrontHeightMean", 1), 1.0 * dx, 0.5 * dx);  // solid layer at dx/2, liquid at 3dx/2
+  EXPECT_EQ(cell(t, "SolidMassFraction", 2), 1.0);
+  // A second update walks the steps again and gives the same table.
+  f->Modified();
+  f->Update();
+  EXPECT_EQ(f->GetOutput()->GetNumberOfRows(), 3);
+}
+
+TEST(MetricsCommand, WritesTheCsvAndTheSummaryWithAllKeys) {
+  const fs::path pvd = writeSeries("command");
+  const fs::path csv = pvd.parent_path() / "out.csv", json = pvd.parent_path() / "summary.json";
+  std::ostringstream log;
+  EXPECT_EQ(splat::runMetricsCommand(pvd.string(), csv.string(), json.string(), log), 0);
+  std::ifstream in(csv);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) ++lines;
+  EXPECT_EQ(lines, 4);  // header + 3 frames
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(json));
+  for (const char* key : {"flattening_ratio_final", "flattening_ratio_max", "aspect_ratio_final", "splashed",
+                          "ejected_mass_fraction", "fragments", "solidification_time", "front_height_final"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_DOUBLE_EQ(s["solidification_time"].get<double>(), kTimes[2]);
+  EXPECT_NEAR(s["flattening_ratio_final"].get<double>(), 1.5, 0.03);
+  EXPECT_NEAR(s["flattening_ratio_max"].get<double>(), s["flattening_ratio_final"].get<double>(), 1e-12);
+  EXPECT_FALSE(s["splashed"].get<bool>());
+  EXPECT_EQ(s["fragments"].get<int>(), 0);
+  EXPECT_TRUE(s["front_height_final"].is_null());  // all solid at the end: no front
+  EXPECT_NE(log.str().find("3 frame(s)"), std::string::npos);
+}
+
+TEST(MetricsCommand, AcceptsASingleFrameAndDefaultsNextToIt) {
+  const fs::path pvd = writeSeries("single");
+  const fs::path vtp = pvd.parent_path() / "frames" / "single_000001.vtp";
+  std::ostringstream log;
+  EXPECT_EQ(splat::runMetricsCommand(vtp.string(), "", "", log), 0);
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(vtp.parent_path() / "metrics_summary.json"));
+  EXPECT_EQ(s["frames"].get<int>(), 1);
+  EXPECT_TRUE(s["solidification_time"].is_null());
+  EXPECT_TRUE(fs::exists(vtp.parent_path() / "metrics.csv"));
+}
+
+TEST(MetricsCommand, BadInputNamesTheFile) {
+  std::ostringstream log;
+  try {
+    splat::runMetricsCommand("/nonexistent/run.pvd", "", "", log);
+    FAIL() << "no exception";
+  } catch (const splat::MetricsInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/run.pvd"), std::string::npos);
+  }
+  const fs::path bad = fs::path(::testing::TempDir()) / "splat_not_a_frame.txt";
+  std::ofstream(bad) << "hello";
+  EXPECT_THROW(splat::runMetricsCommand(bad.string(), "", "", log), splat::MetricsInputError);
+  const fs::path garbage = fs::path(::testing::TempDir()) / "splat_garbage.vtp";
+  std::ofstream(garbage) << "not xml";
+  EXPECT_THROW(splat::runMetricsCommand(garbage.string(), "", "", log), splat::MetricsInputError);
+  const fs::path pvd = writeSeries("unwritable");
+  EXPECT_THROW(splat::runMetricsCommand(pvd.string(), "/nonexistent/dir/m.csv", "", log), splat::MetricsOutputError);
+}
+
+}  // namespace
