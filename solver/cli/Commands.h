@@ -11,5 +11,6 @@ enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2, kOutput = 3, kUnstable = 
 void addRunCommand(CLI::App& app, int& exit_code);
 void addCheckCommand(CLI::App& app, int& exit_code);
 void addCaseFormatCommand(CLI::App& app, int& exit_code);
+void addMetricsCommand(CLI::App& app, int& exit_code);  // MetricsCommand.cpp (filters)
 
 }  // namespace splat::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   cli::addRunCommand(app, exit_code);
   cli::addCheckCommand(app, exit_code);
   cli::addCaseFormatCommand(app, exit_code);
+  cli::addMetricsCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
