@@ -14,7 +14,9 @@
 //    (Diagnostics.substrate_heat) so the energy budget closes.
 //  - conducting: they carry their own u = c_sub T with rho_sub, c_sub, k_sub (volume m/rho0 of the
 //    lattice) and conduct among themselves; substrate_heat = their energy gain.
-//  Either way substrate.contact_resistance adds R_c in series on fluid-wall pairs.
+//  Either way substrate.contact_resistance adds R_c in series on fluid-wall pairs. When the walls
+//  are the substrate alone (no wall boxes), a fluid-wall pair is split where it crosses the plane
+//  z = 0 (HeatPairs.h, interfaceConductance): an isothermal wall then holds T_sub at the surface.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -40,7 +42,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
         conducting_(c.substrate.thermal == SubstrateThermal::Conducting), sub_(c.substrate),
         viscous_heating_(c.physics.viscous_heating && c.numerics.viscosity == ViscosityModel::NewtonianStress),
         ah_alpha_(c.physics.artificial_heat_alpha), ah_beta_(c.physics.artificial_heat_beta),
-        coef_(c.time.thermal_coefficient) {}
+        coef_(c.time.thermal_coefficient), dx_(c.numerics.spacing),
+        substrate_plane_(c.substrate.enabled && c.wall_boxes.empty()) {}
 
   std::string name() const override {
     return heat_ == HeatModel::ArtificialHeat ? "heat/artificial_heat" : "heat/conduction";
@@ -228,7 +231,16 @@ class EnergyEquation final : public PhysicsModel<D, K> {
         }
         double C = 0.0;
         if (conduction) {
-          C = pairConductance(ki, kj, r, interface ? Rc : 0.0);
+          if (interface && substrate_plane_) {
+            // The pair crosses the substrate plane z = 0 at fraction z_f/(z_f - z_w) from the fluid side.
+            const double zf = std::max(iwall ? ps.x[j][D - 1] : xi[D - 1], 0.5 * dx_);
+            const double zw = std::min(iwall ? xi[D - 1] : ps.x[j][D - 1], 0.0);
+            const double frac = zf / (zf - zw);
+            const double kf = iwall ? kj : ki, kw = conducting_ ? (iwall ? ki : kj) : 0.0;
+            C = interfaceConductance(kf, kw, r, frac, Rc);
+          } else {
+            C = pairConductance(ki, kj, r, interface ? Rc : 0.0);
+          }
         } else if (artificial) {
           if (iwall && jwall) {
             C = pairConductance(ki, kj, r, 0.0);  // inside a conducting substrate: physical conduction
@@ -266,7 +278,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   bool conducting_;
   SubstrateSpec sub_;
   bool viscous_heating_;
-  double ah_alpha_, ah_beta_, coef_;
+  double ah_alpha_, ah_beta_, coef_, dx_;
+  bool substrate_plane_;  ///< every wall particle is substrate below z = 0 (interface-aware pairs)
   double rho0_ = 1.0;
   ThermalFields f_;
   std::vector<MatD<D>> tau_;

@@ -22,6 +22,15 @@ inline double pairConductance(double ki, double kj, double r, double contact_res
   return 2.0 * r / (0.5 * r / ki + 0.5 * r / kj + contact_resistance);
 }
 
+/// The series form with the interface at fraction `frac_i` of r from particle i (a fluid particle
+/// facing the substrate plane z = 0: frac_i = z_i/(z_i - z_j)): 2 r/(frac_i r/k_i + (1 - frac_i) r/k_j + R_c).
+/// k_j <= 0 stands for an isothermal wall: its side adds no resistance (the wall surface is at T_j), so
+/// the wall temperature holds at the plane z = 0 rather than at the wall particle's centre.
+inline double interfaceConductance(double ki, double kj, double r, double frac_i, double contact_resistance) {
+  const double wall_side = kj > 0.0 ? (1.0 - frac_i) * r / kj : 0.0;
+  return 2.0 * r / (frac_i * r / ki + wall_side + contact_resistance);
+}
+
 /// The common pair factor: du_i/dt contribution = factor (T_i - T_j) with
 /// factor = m_j C_ij/(rho_i rho_j) x_ij.grad_i W/(r^2 + eta^2) = m_j C_ij F r^2 /(rho_i rho_j (r^2 + eta^2)),
 /// F = gradFactor(r) (negative), so heat flows from hot to cold.

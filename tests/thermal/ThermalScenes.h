@@ -1,0 +1,83 @@
+#pragma once
+// Helpers of the thermal validation tests: 1D-like columns in 2D (periodic in x, particles held
+// fixed so that only heat moves), exact solutions, and running a solver to a time.
+#include <cmath>
+#include <functional>
+
+#include "case/Case.h"
+#include "kernel/CubicSpline.h"
+#include "scene/SceneBuilder.h"
+#include "sim/SphSolver.h"
+
+namespace splat::thermal {
+
+using Solver2 = SphSolver<2, CubicSpline<2>>;
+
+/// A heat-only 2D case: no droplet, no viscosity, tiny c0 (the particles are frozen anyway).
+inline Case heatOnlyCase(double dx) {
+  Case c;
+  c.dimension = 2;
+  c.droplet.enabled = false;
+  c.substrate.enabled = false;
+  c.numerics.spacing = dx;
+  c.numerics.kernel = KernelType::CubicSpline;
+  c.numerics.viscosity = ViscosityModel::None;
+  c.numerics.sound_speed = 1e-3;
+  c.numerics.reorder_interval = 0;
+  c.physics.heat = HeatModel::Conduction;
+  c.physics.phase = PhaseModelType::None;
+  c.physics.solid_is_wall = false;
+  c.physics.stop_when_solid = false;
+  c.physics.viscous_heating = false;
+  return c;
+}
+
+/// The case's scene with every fluid particle frozen, solved periodically over x in [-W/2, W/2).
+inline std::unique_ptr<Solver2> frozenColumn(const Case& c, double width) {
+  const CubicSpline<2> k(c.smoothingLength());
+  Scene<2> s = buildScene<2>(c, [&](double r) { return k.W(r); }, k.support());
+  for (std::size_t i = 0; i < s.particles.fluidCount(); ++i) s.particles.frozen[i] = 1;
+  return std::make_unique<Solver2>(c, std::move(s), [&](CellGrid<2>& g) { g.setPeriodic(0, -0.5 * width, 0.5 * width); });
+}
+
+inline void runTo(Simulation& sim, double t) {
+  sim.setStepLimit(t);
+  while (sim.time() < t * (1 - 1e-12)) sim.step();
+}
+
+/// Two semi-infinite slabs in contact at z = 0 (physics card): T_c = (e1 T1 + e2 T2)/(e1 + e2).
+struct TwoSlabs {
+  double T1, e1, a1;  ///< z < 0: initial T, effusivity sqrt(k rho c), diffusivity
+  double T2, e2, a2;  ///< z > 0
+  double contact() const { return (e1 * T1 + e2 * T2) / (e1 + e2); }
+  double at(double z, double t) const {
+    const double Tc = contact();
+    if (z < 0) return Tc + (T1 - Tc) * std::erf(-z / (2 * std::sqrt(a1 * t)));
+    return Tc + (T2 - Tc) * std::erf(z / (2 * std::sqrt(a2 * t)));
+  }
+};
+
+/// Neumann's two-phase Stefan problem (physics card): lambda from
+/// Ste_s e^-l^2/erf l - (Ste_l/r) e^-l^2 r^2/erfc(l r) = l sqrt(pi), r = sqrt(a_s/a_l); s = 2 l sqrt(a_s t).
+struct Neumann {
+  Material m;
+  double T_wall, T_liquid;
+  double lambda() const {
+    const double Ss = m.specific_heat_solid * (m.melting_temperature - T_wall) / m.latent_heat;
+    const double Sl = m.specific_heat_liquid * (T_liquid - m.melting_temperature) / m.latent_heat;
+    const double r = std::sqrt(m.diffusivitySolid() / m.diffusivityLiquid());
+    auto g = [&](double l) {
+      return Ss * std::exp(-l * l) / std::erf(l) - Sl / r * std::exp(-l * l * r * r) / std::erfc(l * r) -
+             l * std::sqrt(3.14159265358979323846);
+    };
+    double lo = 1e-6, hi = 5.0;
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (g(mid) > 0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  double front(double t) const { return 2 * lambda() * std::sqrt(m.diffusivitySolid() * t); }
+};
+
+}  // namespace splat::thermal
