@@ -121,8 +121,8 @@ TEST_F(Cli, CheckPrintsTheNumbersBeforeRunning) {
   for (const char* s : {"Re ", "We ", "Oh ", "K = We^1/2 Re^1/4", "critical angle", "Stefan number", "particles",
                         "dt (initial)", "governed by", "steps to", "memory"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
-  // Re at 45 degrees: 5890 * 60e-6 * 80 cos 45 / 0.008 = 2499.
-  EXPECT_NE(r.out.find("2499."), std::string::npos) << r.out;
+  // Re at 45 degrees: 5890 * 60e-6 * 80 cos 45 / 0.008 = 2498.9.
+  EXPECT_NE(r.out.find("2498.9"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
