@@ -62,6 +62,10 @@ class PhysicsModel {
   virtual void diagnostics(const Context&, Diagnostics&) const {}
   /// True when the model says the run is over (e.g. everything solid).
   virtual bool finished(const Context&) const { return false; }
+  /// True when the model holds every fluid particle frozen (all solid, or the quiescent splat
+  /// frozen by the phase model): the stepper then drops the hydrodynamic dt limits (cfl, viscous,
+  /// force) and only the models' limits (thermal) remain.
+  virtual bool hydrodynamicsStopped(const Context&) const { return false; }
 };
 
 }  // namespace splat

@@ -154,6 +154,8 @@ std::pair<double, std::string> SphSolver<D, K>::nextDt() const {
   in.max_kinematic_viscosity = max_nu_;
   auto limits = control_.coreLimits(in);
   Context ctx{const_cast<ParticleSet<D>&>(ps_), search_, kernel_, eos_, case_, time_, 0.0, steps_};
+  for (const auto& m : models_)
+    if (m->hydrodynamicsStopped(ctx)) limits.clear();  // nothing moves: only model limits remain
   for (const auto& m : models_) {
     const DtLimit l = m->dtLimit(ctx);
     limits.emplace_back(l.name, l.dt);
