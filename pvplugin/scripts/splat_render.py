@@ -135,8 +135,10 @@ def select_montage_times(spec, times):
 
 def main(argv):
     args = parse_args(argv)
-    if not os.path.isfile(args.run) or not args.run.lower().endswith(".pvd"):
-        raise RenderError("%s: not a .pvd file (give the run's index, e.g. out/run/run.pvd)" % args.run)
+    if not os.path.isfile(args.run):
+        raise RenderError("%s: no such file (give the run's .pvd index, e.g. out/smoke-2d/smoke-2d.pvd)" % args.run)
+    if not args.run.lower().endswith(".pvd"):
+        raise RenderError("%s: not a .pvd file (give the run's index, e.g. out/smoke-2d/smoke-2d.pvd)" % args.run)
     from splat_scene import Scene  # imports paraview.simple
 
     plugin = find_plugin(args.plugin)

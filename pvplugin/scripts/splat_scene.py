@@ -165,6 +165,7 @@ class Scene:
             v.UseColorPaletteForBackground = 0
         v.Background = BACKGROUND
         v.CameraParallelProjection = 1
+        v.UseFXAA = 0  # FXAA smears the scale bar's ends and blends the phase colours
         droplet, substrate = self.droplet, self.substrate
         if name == "section":
             droplet, substrate = self._section(droplet), self._section(substrate)
@@ -190,6 +191,7 @@ class Scene:
         ld.ColorArrayName = ["POINTS", ""]
         ld.AmbientColor = INK
         ld.DiffuseColor = INK
+        ld.Ambient, ld.Diffuse = 1.0, 0.0
         ld.LineWidth = max(2.0, height / 240.0)
         label = pv.Text(Text=bar.label)
         lab = pv.Show(label, view)
