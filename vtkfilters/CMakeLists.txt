@@ -24,7 +24,7 @@ splat_warnings(splat_metrics)
 
 if(SPLAT_WITH_VTK)
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-    FiltersCore FiltersPoints ParallelCore ParallelMPI IOXML)
+    FiltersCore FiltersPoints ParallelCore ParallelMPI IOXML IOXMLParser)
   vtk_module_scan(
     MODULE_FILES      ${CMAKE_CURRENT_SOURCE_DIR}/SplatFilters/vtk.module
     REQUEST_MODULES   SplatSPH::SplatFilters
@@ -39,7 +39,7 @@ if(SPLAT_WITH_VTK)
   target_include_directories(splat_metrics_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/command)
   target_link_libraries(splat_metrics_command
     PUBLIC SplatSPH::SplatFilters
-    PRIVATE splat_metrics VTK::IOXML VTK::CommonExecutionModel ParaView::VTKExtensionsIOCore)
+    PRIVATE splat_metrics VTK::IOXML VTK::IOXMLParser VTK::CommonExecutionModel)
   splat_warnings(splat_metrics_command)
 endif()
 

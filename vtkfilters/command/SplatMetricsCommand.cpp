@@ -1,24 +1,27 @@
 #include "SplatMetricsCommand.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
+#include <vector>
 #include <ostream>
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
-#include "vtkInformation.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
-#include "vtkPVDReader.h"
 #include "vtkSplatMetrics.h"
 #include "vtkTable.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLDataParser.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include "metrics/MetricsTable.h"
+#include "metrics/SplatMetrics.h"
 
 namespace splat {
 namespace {
@@ -61,6 +64,63 @@ void writeFile(const fs::path& path, const std::string& what, const std::functio
   if (!out) throw MetricsOutputError("metrics: writing the " + what + " '" + path.string() + "' failed");
 }
 
+struct SeriesEntry {
+  double time;    ///< the .pvd timestep (NaN for a lone .vtp: its TimeValue is used)
+  fs::path file;  ///< the frame
+};
+
+// The DataSet entries of a .pvd collection, in time order; paths relative to the .pvd.
+std::vector<SeriesEntry> readPvd(const fs::path& pvd) {
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(pvd.string().c_str());
+  ErrorCollector errors;
+  parser->AddObserver(vtkCommand::ErrorEvent, errors.callback);
+  if (!parser->Parse() || !parser->GetRootElement())
+    throw MetricsInputError("metrics: '" + pvd.string() + "' is not an XML .pvd file" +
+                            (errors.text.empty() ? "" : ": " + errors.text));
+  vtkXMLDataElement* collection = parser->GetRootElement()->FindNestedElementWithName("Collection");
+  if (!collection) throw MetricsInputError("metrics: '" + pvd.string() + "' has no <Collection> element");
+  std::vector<SeriesEntry> out;
+  for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = collection->GetNestedElement(i);
+    if (std::string(e->GetName()) != "DataSet") continue;
+    double t = 0.0;
+    const char* file = e->GetAttribute("file");
+    if (!file || !e->GetScalarAttribute("timestep", t))
+      throw MetricsInputError("metrics: '" + pvd.string() + "': DataSet " + std::to_string(i) +
+                              " needs 'timestep' and 'file' attributes");
+    const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : pvd.parent_path() / file;
+    out.push_back({t, path});
+  }
+  if (out.empty()) throw MetricsInputError("metrics: '" + pvd.string() + "' lists no DataSet");
+  std::stable_sort(out.begin(), out.end(), [](const SeriesEntry& a, const SeriesEntry& b) { return a.time < b.time; });
+  return out;
+}
+
+// One metrics row (vtkSplatMetrics) of a frame; fills `names` on the first call.
+std::vector<double> frameRow(const SeriesEntry& entry, std::vector<std::string>& names) {
+  if (!fs::is_regular_file(entry.file))
+    throw MetricsInputError("metrics: frame '" + entry.file.string() + "' does not exist");
+  ErrorCollector errors;
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(entry.file.string().c_str());
+  errors.watch(reader);
+  vtkNew<vtkSplatMetrics> filter;
+  filter->SetController(nullptr);  // the command reads every frame whole
+  errors.watch(filter);
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->Update();
+  vtkTable* table = filter->GetOutput();
+  if (!errors.text.empty() || table->GetNumberOfRows() != 1)
+    throw MetricsInputError("metrics: frame '" + entry.file.string() + "': " +
+                            (errors.text.empty() ? "no metrics computed" : errors.text));
+  const metrics::MetricsTable one = toTable(table);
+  if (names.empty()) names = one.names;
+  std::vector<double> row = one.rows.front();
+  if (!std::isnan(entry.time)) row[one.column("Time")] = entry.time;  // the exact .pvd time
+  return row;
+}
+
 std::string show(const nlohmann::json& v) { return v.is_null() ? "n/a" : v.dump(); }
 
 }  // namespace
@@ -73,37 +133,22 @@ int runMetricsCommand(const std::string& input, const std::string& csv, const st
   const fs::path csvPath = csv.empty() ? dir / "metrics.csv" : fs::path(csv);
   const fs::path jsonPath = json.empty() ? dir / "metrics_summary.json" : fs::path(json);
 
-  ErrorCollector errors;
-  vtkNew<vtkSplatMetrics> metricsFilter;
-  errors.watch(metricsFilter);
-  vtkNew<vtkPVDReader> pvd;
-  vtkNew<vtkXMLPolyDataReader> vtp;
-  if (ext == ".pvd") {
-    pvd->SetFileName(input.c_str());
-    errors.watch(pvd);
-    pvd->UpdateInformation();
-    vtkInformation* info = pvd->GetOutputInformation(0);
-    const int steps = info && info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
-                          ? info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) : 0;
-    if (!errors.text.empty() || steps < 1)
-      throw MetricsInputError("metrics: '" + input + "' is not a readable .pvd series" +
-                              (errors.text.empty() ? " (no time steps)" : ": " + errors.text));
-    metricsFilter->SetInputConnection(pvd->GetOutputPort());
-    metricsFilter->OverTimeOn();
-  } else if (ext == ".vtp") {
-    vtp->SetFileName(input.c_str());
-    errors.watch(vtp);
-    metricsFilter->SetInputConnection(vtp->GetOutputPort());
-  } else {
-    throw MetricsInputError("metrics: input '" + input + "' has extension '" + ext + "' (allowed: .pvd, .vtp)");
-  }
-  metricsFilter->Update();
-  vtkTable* table = metricsFilter->GetOutput();
-  if (!errors.text.empty() || !table || table->GetNumberOfRows() == 0)
-    throw MetricsInputError("metrics: cannot compute the metrics of '" + input + "': " +
-                            (errors.text.empty() ? "no frame was read" : errors.text));
+  std::vector<SeriesEntry> series;
+  if (ext == ".pvd") series = readPvd(in);
+  else if (ext == ".vtp") series.push_back({std::numeric_limits<double>::quiet_NaN(), in});
+  else throw MetricsInputError("metrics: input '" + input + "' has extension '" + ext + "' (allowed: .pvd, .vtp)");
 
-  const metrics::MetricsTable t = toTable(table);
+  metrics::MetricsTable t;
+  for (const SeriesEntry& entry : series) {
+    const std::vector<double> row = frameRow(entry, t.names);
+    t.rows.push_back(row);
+  }
+  // dD/dt between consecutive frames, as vtkSplatMetrics computes it over time.
+  const std::size_t time = t.column("Time"), diameter = t.column("EffectiveDiameter"),
+                    speed = t.column("SpreadingSpeed");
+  for (std::size_t r = 1; r < t.rows.size(); ++r)
+    t.rows[r][speed] = metrics::spreadingSpeed(t.rows[r][time], t.rows[r][diameter], t.rows[r - 1][time],
+                                               t.rows[r - 1][diameter]);
   const nlohmann::json summary = metrics::summarize(t);
   writeFile(csvPath, "metrics table", [&](std::ostream& o) { metrics::writeCsv(t, o); });
   writeFile(jsonPath, "metrics summary", [&](std::ostream& o) { o << summary.dump(2) << '\n'; });

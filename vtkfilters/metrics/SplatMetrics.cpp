@@ -30,13 +30,14 @@ MetricsRow computeMetrics(const ParticleSet& set, const std::vector<int>& labels
   return row;
 }
 
+double spreadingSpeed(double t, double d, double tPrev, double dPrev) {
+  return t > tPrev ? (d - dPrev) / (t - tPrev) : kNaN;
+}
+
 void setSpreadingSpeed(MetricsRow& row, const MetricsRow* previous) {
-  if (!previous || !(row.time > previous->time)) {
-    row.spreadingSpeed = kNaN;
-    return;
-  }
-  row.spreadingSpeed = (row.footprint.effectiveDiameter - previous->footprint.effectiveDiameter) /
-                       (row.time - previous->time);
+  row.spreadingSpeed = previous ? spreadingSpeed(row.time, row.footprint.effectiveDiameter, previous->time,
+                                                 previous->footprint.effectiveDiameter)
+                                : kNaN;
 }
 
 std::vector<std::pair<std::string, double>> metricsColumns(const MetricsRow& r) {

@@ -37,6 +37,8 @@ MetricsRow computeMetrics(const ParticleSet& set, const std::vector<int>& labels
 
 /// Fills spreadingSpeed of `row` from the previous row (backward difference).
 void setSpreadingSpeed(MetricsRow& row, const MetricsRow* previous);
+/// dD/dt between (tPrev, dPrev) and (t, d); NaN unless t > tPrev.
+double spreadingSpeed(double t, double d, double tPrev, double dPrev);
 
 /// Column names and values, in table order (NaN for undefined values).
 std::vector<std::pair<std::string, double>> metricsColumns(const MetricsRow& row);
