@@ -11,6 +11,7 @@ gtest_discover_tests(splat_thermal_unit_tests PROPERTIES LABELS unit DISCOVERY_T
 add_executable(splat_thermal_physics_tests
   ConductionTest.cpp
   StefanTest.cpp
+  EnergyBudgetTest.cpp
 )
 target_link_libraries(splat_thermal_physics_tests PRIVATE splat_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(splat_thermal_physics_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")

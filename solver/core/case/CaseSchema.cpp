@@ -102,11 +102,14 @@ Schema<Case> makeCaseSchema() {
   s.number("physics.mushy_viscosity_factor", [](C& c) -> double& { return c.physics.mushy_viscosity_factor; }, "", "viscosity multiplier reached at liquid fraction 0 in the mushy zone (1: no ramp)", 1, 1e6);
   s.enumeration<SurfaceTensionModel>("physics.surface_tension", [](C& c) -> SurfaceTensionModel& { return c.physics.surface_tension; }, {"none", "lennard_jones", "pairwise_cosine"}, "surface tension: the study's Lennard-Jones (Eqs. 4-5) or the Tartakovsky-Meakin pairwise force");
   s.enumeration<LjEpsilonSource>("physics.lj_epsilon_source", [](C& c) -> LjEpsilonSource& { return c.physics.lj_epsilon_source; }, {"calibrated", "direct"}, "LJ epsilon from material.surface_tension via the calibration, or physics.lj_epsilon");
-  s.number("physics.lj_epsilon", [](C& c) -> double& { return c.physics.lj_epsilon; }, "J", "LJ epsilon when lj_epsilon_source = direct", 0, kInf);
+  s.number("physics.lj_epsilon", [](C& c) -> double& { return c.physics.lj_epsilon; }, "J", "pair strength when lj_epsilon_source = direct: LJ epsilon (J; J/m in 2D) or the cosine force s (N; N/m in 2D)", 0, kInf);
   s.number("physics.lj_sigma_ratio", [](C& c) -> double& { return c.physics.lj_sigma_ratio; }, "", "sigma_r/dx of Eq. 4 (the study: 1)", 0.1, 3);
   s.number("physics.lj_cutoff_ratio", [](C& c) -> double& { return c.physics.lj_cutoff_ratio; }, "", "pair force cut-off radius / h", 0.5, 3);
   s.string("physics.calibration_file", [](C& c) -> std::string& { return c.physics.calibration_file; }, "epsilon-sigma relation from `splatsph calibrate` (relative to the case file)");
   s.boolean("physics.stop_when_solid", [](C& c) -> bool& { return c.physics.stop_when_solid; }, "end the run when no droplet particle is liquid or mushy");
+  s.boolean("physics.freeze_quiescent", [](C& c) -> bool& { return c.physics.freeze_quiescent; }, "once the liquid is quiescent, freeze every droplet particle and step at the thermal dt limit alone (docs/physics-models.md)");
+  s.number("physics.quiescent_speed_ratio", [](C& c) -> double& { return c.physics.quiescent_speed_ratio; }, "", "quiescent: max droplet speed below this fraction of droplet.speed", 0, 1);
+  s.number("physics.quiescent_duration", [](C& c) -> double& { return c.physics.quiescent_duration; }, "s", "quiescent: for at least this long", 0, kInf);
 
   // output
   s.string("output.directory", [](C& c) -> std::string& { return c.output.directory; }, "output folder (default: out/<name>)");

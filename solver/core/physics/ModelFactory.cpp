@@ -14,14 +14,14 @@ namespace splat {
 template <int D, class K>
 std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
   std::vector<std::unique_ptr<PhysicsModel<D, K>>> models;
-  // Order = call order: energy first (it updates T, f, Phase in its kick), then the phase rule
-  // (freezing, mushy viscosity in beforeForces), then surface tension (forces only).
-  if (c.physics.heat != HeatModel::None) models.push_back(std::make_unique<EnergyEquation<D, K>>(c));
+  // Order = call order: the phase rule (freezing, mushy viscosity in beforeForces), surface tension
+  // (forces), then the energy equation last, so that its work terms see every acceleration.
   if (c.physics.phase == PhaseModelType::Enthalpy) models.push_back(std::make_unique<EnthalpyPhase<D, K>>(c));
   if (c.physics.surface_tension == SurfaceTensionModel::PairwiseCosine)
     models.push_back(std::make_unique<PairwiseCosine<D, K>>(c));
   if (c.physics.surface_tension == SurfaceTensionModel::LennardJones)
     models.push_back(std::make_unique<LennardJones<D, K>>(c));
+  if (c.physics.heat != HeatModel::None) models.push_back(std::make_unique<EnergyEquation<D, K>>(c));
   return models;
 }
 

@@ -195,6 +195,13 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     const bool conduction = heat_ == HeatModel::Conduction;
     const double Rc = sub_.contact_resistance;
     const long last = conducting_ ? n : nf;
+    // The work terms use the velocity at the end of the step, v_n+1 = v_n+1/2 + dt/2 a_n+1 (the core's
+    // accelerations are known here): with the half-step velocity the PdV work lags the pressure force
+    // by half a step, and in the stiff water-hammer phase that drifts the energy budget by percent.
+    vend_.resize(nf);
+    const double half = 0.5 * ctx.dt;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nf; ++i) vend_[i] = ps.frozen[i] ? Vec(Vec::Zero()) : Vec(ps.v[i] + half * ps.a[i]);
 #pragma omp parallel for schedule(dynamic, 64)
     for (long i = 0; i < last; ++i) {
       const bool iwall = i >= nf;
@@ -259,7 +266,7 @@ class EnergyEquation final : public PhysicsModel<D, K> {
         // Mechanical work (fluid i only): PdV and viscous heating, Eq. 12.
         const Vec gradW = F * d;
         const double share = jwall ? 1.0 : 0.5;
-        const Vec vij = ps.v[i] - (jwall ? ps.vwall[j] : ps.v[j]);
+        const Vec vij = vend_[i] - (jwall ? ps.vwall[j] : vend_[j]);
         const double rj = ps.rho[j];
         rate += share * ps.m[j] * (Pi + ps.p[j] / (rj * rj)) * vij.dot(gradW);
         if (viscous_heating_) {
@@ -283,6 +290,7 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   double rho0_ = 1.0;
   ThermalFields f_;
   std::vector<MatD<D>> tau_;
+  std::vector<Vec> vend_;  ///< fluid velocities at the end of the step (work terms)
   std::vector<double> q_;
   double qmax_ = 0.0;
   double wall_energy0_ = 0.0, substrate_heat_ = 0.0;

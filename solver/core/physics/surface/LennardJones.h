@@ -68,8 +68,8 @@ class LennardJones final : public PhysicsModel<D, K> {
     }
   }
 
-  DtLimit dtLimit(const Context&) const override {
-    if (!(st_.sigma > 0)) return {"capillary", std::numeric_limits<double>::infinity()};
+  DtLimit dtLimit(const Context& ctx) const override {
+    if (!(st_.sigma > 0) || allFluidFrozen(ctx.particles)) return {"capillary", std::numeric_limits<double>::infinity()};
     return {"capillary", coef_ * std::sqrt(rho0_ * h_ * h_ * h_ / (2.0 * kPi * st_.sigma))};
   }
 

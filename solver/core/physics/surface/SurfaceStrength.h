@@ -8,6 +8,7 @@
 
 #include "case/Case.h"
 #include "common/Error.h"
+#include "particles/ParticleSet.h"
 #include "physics/surface/CalibrationFile.h"
 
 namespace splat {
@@ -17,6 +18,14 @@ struct SurfaceStrength {
   double sigma = 0.0;      ///< the surface tension it gives, N/m (0: unknown)
   std::string source;      ///< "calibration file ...", "continuum estimate", "direct"
 };
+
+/// True when no fluid particle moves (the capillary limit is then moot).
+template <int D>
+bool allFluidFrozen(const ParticleSet<D>& ps) {
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+    if (!ps.frozen[i]) return false;
+  return true;
+}
 
 /// continuum_C: sigma per unit strength from theory (0 when the model has none).
 inline SurfaceStrength resolveSurfaceStrength(const Case& c, double continuum_C) {
