@@ -3,7 +3,18 @@ add_executable(splat_core_tests
   KernelTest.cpp
   NeighbourSearchTest.cpp
   SceneTest.cpp
+  InstabilityTest.cpp
 )
 target_link_libraries(splat_core_tests PRIVATE splat_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(splat_core_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")
 splat_warnings(splat_core_tests)
 gtest_discover_tests(splat_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(splat_physics_tests
+  DamBreakTest.cpp
+  ShearFlowTest.cpp
+)
+target_link_libraries(splat_physics_tests PRIVATE splat_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(splat_physics_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")
+splat_warnings(splat_physics_tests)
+gtest_discover_tests(splat_physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)

@@ -134,8 +134,11 @@ TEST(Scene, FrameFollowsTheContract) {
   EXPECT_NEAR(e.dt, 0.25 * 1.5e-6 / (800.0 + 80.0), 1e-15);
 }
 
-TEST(Scene, UnimplementedModelsAreRefused) {
-  Case c;  // default: conduction + enthalpy phase, not in this build yet
+TEST(Scene, DefaultCaseBuildsWithItsThermalModelsAndBadDimensionIsRefused) {
+  Case c;  // default: conduction + enthalpy phase (the thermal models are registered now)
+  const auto sim = makeSimulation(c);
+  EXPECT_GT(sim->estimate().fluid_particles, 0);
+  c.dimension = 4;
   EXPECT_THROW(makeSimulation(c), CaseError);
 }
 

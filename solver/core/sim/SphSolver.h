@@ -13,6 +13,7 @@
 #include "physics/TaitEos.h"
 #include "scene/SceneBuilder.h"
 #include "sim/Simulation.h"
+#include "sim/StabilityGuard.h"
 #include "time/TimeStepControl.h"
 
 namespace splat {
@@ -68,6 +69,7 @@ class SphSolver final : public Simulation {
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<MatD<D>> tau_;
   std::vector<double> drho_old_;
+  SubstrateSlab<D> slab_;  ///< the substrate no fluid particle may pass (StabilityGuard)
   bool moving_walls_ = false;
   double time_ = 0.0, last_dt_ = 0.0;
   long steps_ = 0;

@@ -65,6 +65,16 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
   hs_.gravity = toInternal<D>(c.physics.gravity);
   for (std::size_t w = ps_.fluidCount(); w < ps_.size(); ++w)
     if (ps_.vwall[w].squaredNorm() > 0) moving_walls_ = true;
+  if (c.substrate.enabled) {
+    // The same slab as buildScene(): max(kernel-support layers, thickness/dx) rows below z = 0.
+    const double dx = c.numerics.spacing, d = c.droplet.diameter;
+    const int layers = std::max(wallLayers(kernel_.support(), dx),
+                                static_cast<int>(std::lround(c.substrate.thickness / dx)));
+    slab_.enabled = true;
+    slab_.depth = layers * dx;
+    slab_.half_extent[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
+    if constexpr (D == 3) slab_.half_extent[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
+  }
   for (std::size_t i = 0; i < ps_.fluidCount(); ++i) ps_.p[i] = eos_.pressure(ps_.rho[i]);
   initialiseThermalFields(scene.temperature);
   models_ = makeModels<D, K>(c);
@@ -111,6 +121,8 @@ typename SphSolver<D, K>::Context SphSolver<D, K>::context(double dt) {
 
 template <int D, class K>
 void SphSolver<D, K>::evaluate() {
+  // Blow-up checks before the search (an escaped particle would make the cell grid absurd).
+  StabilityGuard::checkKinematics(ps_, eos_.soundSpeed(), slab_, steps_);
   search_.update(ps_);
   const long nf = static_cast<long>(ps_.fluidCount());
   if (hs_.density == DensityModel::Summation) summationDensity(ps_, search_, kernel_);
@@ -134,14 +146,7 @@ void SphSolver<D, K>::evaluate() {
   max_speed_ = std::sqrt(vmax2);
   max_accel_ = std::sqrt(amax2);
   max_nu_ = hs_.viscosity == ViscosityModel::None ? 0.0 : mumax / eos_.rho0();
-  if (!std::isfinite(max_speed_ + max_accel_) || max_speed_ > 20.0 * eos_.soundSpeed()) {
-    for (long i = 0; i < nf; ++i)
-      if (!std::isfinite(ps_.v[i].squaredNorm() + ps_.a[i].squaredNorm()) ||
-          ps_.v[i].norm() > 20.0 * eos_.soundSpeed())
-        throw InstabilityError(steps_, ps_.id[i], "velocity",
-                               "speed " + std::to_string(ps_.v[i].norm()) + " m/s against c0 = " +
-                                   std::to_string(eos_.soundSpeed()) + " m/s; reduce dt or raise c0");
-  }
+  StabilityGuard::checkFields(ps_, steps_);
 }
 
 template <int D, class K>
