@@ -9,7 +9,7 @@ shading, then reads the PNGs back:
     with --expect-phases all every frame of the section view shows each phase on at least
     MIN_PIXELS pixels; the liquid area falls and the solid area grows from the first to the last
     frame when the run's phase mass fractions do (so the colours are not swapped);
-  * the scale bar is a horizontal black run of scale_bar_m / metres_per_pixel pixels (+-3) in the
+  * the scale bar is a horizontal dark run (full width at half maximum) of scale_bar_m / metres_per_pixel pixels (+-3) in the
     bottom band;
   * the temperature colouring gives the same size and a different image.
 """
@@ -67,9 +67,11 @@ def render(launcher, run, out, color, views):
 
 
 def scale_bar_run(img):
-    """Longest horizontal run of black pixels in the bottom 13 % of the image."""
+    """Length in pixels of the scale bar: the longest horizontal run of pixels darker than half
+    tone in the bottom 13 % of the image (the full width at half maximum, so that antialiased ends
+    count as the renderer's coverage says)."""
     band = img[int(0.87 * img.shape[0]):]
-    dark = np.all(band < 60, axis=2)
+    dark = np.all(band < 128, axis=2)
     best = 0
     for row in dark:
         run = longest = 0

@@ -12,5 +12,6 @@ void addRunCommand(CLI::App& app, int& exit_code);
 void addCheckCommand(CLI::App& app, int& exit_code);
 void addCaseFormatCommand(CLI::App& app, int& exit_code);
 void addMetricsCommand(CLI::App& app, int& exit_code);  // MetricsCommand.cpp (filters)
+void addRenderCommand(CLI::App& app, int& exit_code);   // RenderCommand.cpp (pvbatch launcher)
 
 }  // namespace splat::cli

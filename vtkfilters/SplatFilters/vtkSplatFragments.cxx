@@ -18,12 +18,15 @@ vtkCxxSetObjectMacro(vtkSplatFragments, Controller, vtkMultiProcessController);
 
 namespace
 {
-void AddValue(vtkTable* table, const char* name, double value)
+// One-row table on rank 0, the columns only elsewhere (see vtkSplatMetrics).
+void AddValue(vtkTable* table, const char* name, double value, bool row)
 {
   vtkNew<vtkDoubleArray> column;
   column->SetName(name);
-  column->SetNumberOfTuples(1);
-  column->SetValue(0, value);
+  if (row)
+  {
+    column->InsertNextValue(value);
+  }
   table->AddColumn(column);
 }
 } // namespace
@@ -101,22 +104,23 @@ int vtkSplatFragments::RequestData(
     output->GetPointData()->AddArray(clusterId);
     output->GetPointData()->AddArray(role);
 
+    const bool row = !this->Controller || this->Controller->GetLocalProcessId() == 0;
     double mainMass = 0.0;
     for (std::size_t i : r.mainMembers)
     {
       mainMass += all.mass[i];
     }
-    AddValue(table, "Time", info.time);
-    AddValue(table, "Fragments", r.ejecta);
-    AddValue(table, "EjectedMassFraction", r.ejectedMassFraction);
-    AddValue(table, "DebrisMassFraction", r.debrisMassFraction);
-    AddValue(table, "SauterMeanDiameter", r.sauterMeanDiameter);
-    AddValue(table, "Splashed", r.splashed ? 1.0 : 0.0);
-    AddValue(table, "Clusters", static_cast<double>(r.clusters.size()));
-    AddValue(table, "MainSplatParticles", static_cast<double>(r.mainMembers.size()));
-    AddValue(table, "MainSplatMass", mainMass);
-    AddValue(table, "MainTouchesSubstrate", r.mainTouchesSubstrate ? 1.0 : 0.0);
-    AddValue(table, "DropletMass", r.dropletMass);
+    AddValue(table, "Time", info.time, row);
+    AddValue(table, "Fragments", r.ejecta, row);
+    AddValue(table, "EjectedMassFraction", r.ejectedMassFraction, row);
+    AddValue(table, "DebrisMassFraction", r.debrisMassFraction, row);
+    AddValue(table, "SauterMeanDiameter", r.sauterMeanDiameter, row);
+    AddValue(table, "Splashed", r.splashed ? 1.0 : 0.0, row);
+    AddValue(table, "Clusters", static_cast<double>(r.clusters.size()), row);
+    AddValue(table, "MainSplatParticles", static_cast<double>(r.mainMembers.size()), row);
+    AddValue(table, "MainSplatMass", mainMass, row);
+    AddValue(table, "MainTouchesSubstrate", r.mainTouchesSubstrate ? 1.0 : 0.0, row);
+    AddValue(table, "DropletMass", r.dropletMass, row);
   }
   catch (const std::exception& e)
   {

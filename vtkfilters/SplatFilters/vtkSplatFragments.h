@@ -16,7 +16,8 @@
  * MainSplatParticles, MainSplatMass, MainTouchesSubstrate, DropletMass.
  *
  * In parallel the droplet particles are gathered on every rank for the clustering, so the
- * table is the serial one on each rank and output 0 keeps each rank's own particles.
+ * answer is the serial one: the table's row is on rank 0 (the other ranks have the columns
+ * only), and output 0 keeps each rank's own particles with their global labels.
  *
  * @sa vtkSplatMetrics vtkEuclideanClusterExtraction
  */

@@ -26,8 +26,14 @@ struct vtkSplatMetrics::Internals
 
 namespace
 {
-void FillTable(vtkTable* table, const std::vector<splat::metrics::MetricsRow>& rows)
+// The table is global: rank 0 holds the rows, the other ranks the columns only, so that a
+// ParaView spreadsheet (which appends the ranks' tables) shows each row once.
+void FillTable(vtkTable* table, std::vector<splat::metrics::MetricsRow> rows, int rank)
 {
+  if (rank != 0)
+  {
+    rows.clear();
+  }
   const std::vector<std::string> names = splat::metrics::metricsColumnNames();
   std::vector<vtkDoubleArray*> columns;
   for (const std::string& name : names)
@@ -147,7 +153,7 @@ int vtkSplatMetrics::RequestData(
   if (!this->OverTime || state.TimeSteps.empty())
   {
     splat::metrics::setSpreadingSpeed(row, nullptr);
-    FillTable(output, { row });
+    FillTable(output, { row }, this->Rank());
     return 1;
   }
 
@@ -162,10 +168,16 @@ int vtkSplatMetrics::RequestData(
   if (state.CurrentIndex >= state.TimeSteps.size())
   {
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    FillTable(output, state.Rows);
+    FillTable(output, state.Rows, this->Rank());
     state.CurrentIndex = 0;
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSplatMetrics::Rank() const
+{
+  return this->Controller ? this->Controller->GetLocalProcessId() : 0;
 }
 
 //------------------------------------------------------------------------------

@@ -16,7 +16,8 @@
  *
  * In parallel (vtkMultiProcessController with several processes, default the global one) the
  * particles are gathered for the clustering and the phase front is reduced over the ranks, so
- * every rank gets the serial answer.
+ * the answer is the serial one; rank 0 holds the rows, the other ranks an empty table with the
+ * same columns (a ParaView spreadsheet appends the ranks' tables).
  *
  * @warning 2D frames: D is the footprint length; MinorAxis and AspectRatio are NaN.
  * @sa vtkSplatFragments vtkSplatPhaseFront vtkSplatCrossSection vtkExtractDataArraysOverTime
@@ -124,6 +125,8 @@ protected:
 private:
   vtkSplatMetrics(const vtkSplatMetrics&) = delete;
   void operator=(const vtkSplatMetrics&) = delete;
+
+  int Rank() const;  // this process's rank in Controller (0 without one)
 
   struct Internals;
   std::unique_ptr<Internals> Internal;  // time steps and rows of the over-time walk

@@ -71,8 +71,12 @@ TEST(SplatFiltersMpi, MetricsEqualTheSerialOnes) {
   parallel->Update();
   vtkTable* a = serial->GetOutput();
   vtkTable* b = parallel->GetOutput();
-  ASSERT_EQ(b->GetNumberOfRows(), 1);
   ASSERT_EQ(a->GetNumberOfColumns(), b->GetNumberOfColumns());
+  if (gController->GetLocalProcessId() != 0) {  // the row lives on rank 0 only
+    EXPECT_EQ(b->GetNumberOfRows(), 0);
+    return;
+  }
+  ASSERT_EQ(b->GetNumberOfRows(), 1);
   for (vtkIdType c = 0; c < a->GetNumberOfColumns(); ++c) {
     const std::string name = a->GetColumnName(c);
     expectSameValue(cell(a, name), cell(b, name), name);
@@ -95,8 +99,12 @@ TEST(SplatFiltersMpi, FragmentsEqualTheSerialOnes) {
   parallel->Update();
   vtkTable* a = vtkTable::SafeDownCast(serial->GetOutputDataObject(1));
   vtkTable* b = vtkTable::SafeDownCast(parallel->GetOutputDataObject(1));
-  for (const char* name : {"Fragments", "EjectedMassFraction", "SauterMeanDiameter", "Splashed", "MainSplatParticles"})
-    expectSameValue(cell(a, name), cell(b, name), name);
+  if (gController->GetLocalProcessId() == 0) {
+    for (const char* name : {"Fragments", "EjectedMassFraction", "SauterMeanDiameter", "Splashed", "MainSplatParticles"})
+      expectSameValue(cell(a, name), cell(b, name), name);
+  } else {
+    EXPECT_EQ(b->GetNumberOfRows(), 0);
+  }
   // Global count of ejecta particles over the ranks' outputs equals the serial count.
   auto ejectaOf = [](vtkPolyData* p) {
     vtkDataArray* role = p->GetPointData()->GetArray("FragmentRole");

@@ -1,0 +1,15 @@
+#!/bin/sh
+# `splatsph render` hands its arguments to the launcher and returns its exit code:
+#   check_cli_render.sh SPLATSPH RUN.pvd OUTDIR
+set -u
+splatsph=$1 run=$2 out=$3
+rm -rf "$out"
+"$splatsph" render "$run" -o "$out/good" --views top --size 200x160 --no-movie || { echo "FAIL render exit $?"; exit 1; }
+n=$(ls "$out/good/top-phase" | wc -l)
+[ "$n" -ge 2 ] || { echo "FAIL expected one PNG per frame, got $n"; exit 1; }
+[ -s "$out/good/render.json" ] || { echo "FAIL no render.json"; exit 1; }
+"$splatsph" render "$run" -o "$out/bad" --views nowhere 2>"$out/bad.err"
+rc=$?
+[ "$rc" -eq 2 ] || { echo "FAIL bad --views: exit $rc, expected 2"; exit 1; }
+grep -q "unknown view 'nowhere'" "$out/bad.err" || { echo "FAIL message does not name the view"; cat "$out/bad.err"; exit 1; }
+echo "ok   splatsph render: $n frames, bad view exit 2"
