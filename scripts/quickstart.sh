@@ -14,11 +14,11 @@ splatsph="$build/bin/splatsph"
 out=$("$splatsph" run "$case_file" --force --print-output-dir)
 name=$(basename "$(ls "$out"/*.pvd)" .pvd)
 pvd="$out/$name.pvd"
-if "$splatsph" --help | grep -q ' metrics'; then
-  "$splatsph" metrics "$pvd" -o "$out/metrics.csv" --json "$out/summary.json"
-fi
-if "$splatsph" --help | grep -q ' render'; then
-  "$splatsph" render "$pvd" -o "$out/images" || echo "quickstart: rendering failed (see above); the run and metrics are fine" >&2
+"$splatsph" metrics "$pvd" -o "$out/metrics.csv" --json "$out/summary.json"
+render_rc=0
+"$splatsph" render "$pvd" -o "$out/images" --views oblique,section || render_rc=$?
+if [ "$render_rc" -ne 0 ]; then
+  echo "quickstart: rendering failed (exit $render_rc, see above); the run and its metrics are complete" >&2
 fi
 echo
 echo "SplatSPH quick start done:"
@@ -26,3 +26,4 @@ echo "  frames (open in ParaView): $pvd"
 [ -f "$out/metrics.csv" ] && echo "  metrics:                   $out/metrics.csv, $out/summary.json"
 [ -d "$out/images" ] && echo "  images:                    $out/images/"
 echo "  run record:                $out/run.json, $out/diagnostics.csv"
+exit "$render_rc"
