@@ -16,7 +16,7 @@ name=$(basename "$(ls "$out"/*.pvd)" .pvd)
 pvd="$out/$name.pvd"
 "$splatsph" metrics "$pvd" -o "$out/metrics.csv" --json "$out/summary.json"
 render_rc=0
-"$splatsph" render "$pvd" -o "$out/images" --views oblique,section || render_rc=$?
+"$splatsph" render "$pvd" -o "$out/images" || render_rc=$?
 if [ "$render_rc" -ne 0 ]; then
   echo "quickstart: rendering failed (exit $render_rc, see above); the run and its metrics are complete" >&2
 fi

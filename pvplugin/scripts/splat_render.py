@@ -50,8 +50,8 @@ def parse_args(argv):
     p = argparse.ArgumentParser(prog="splatsph render", description="Render PNG batches of a SplatSPH run.")
     p.add_argument("run", metavar="RUN.pvd", help="the run's .pvd index")
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder (created)")
-    p.add_argument("--views", type=parse_views, default=["oblique"],
-                   help="comma-separated: oblique, side, top, section (default oblique)")
+    p.add_argument("--views", type=parse_views, default=None,
+                   help="comma-separated: oblique, side, top, section (default: oblique in 3D, side in 2D)")
     p.add_argument("--color", choices=("phase", "temperature"), default="phase")
     p.add_argument("--every", type=int, default=1, metavar="N", help="render every N-th frame (default 1)")
     p.add_argument("--size", type=parse_size, default=(1280, 720), metavar="WxH", help="pixels (default 1280x720)")

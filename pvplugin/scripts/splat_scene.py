@@ -83,6 +83,8 @@ class Scene:
         self.spacing = _field(self.reader, "ParticleSpacing")
         self.droplet = _threshold(self.reader, "Kind", -0.5, 0.5)
         self.substrate = _threshold(self.reader, "Kind", 0.5, 1.5)
+        if args.views is None:  # the default: the study's oblique view in 3D, the x-z plane in 2D
+            args.views = ["oblique"] if self.dimension == 3 else ["side"]
         self.views = [v for v in args.views if self.dimension == 3 or v in VIEWS_2D]
         for v in args.views:
             if v not in self.views:
