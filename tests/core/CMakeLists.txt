@@ -13,6 +13,9 @@ gtest_discover_tests(splat_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 add_executable(splat_physics_tests
   DamBreakTest.cpp
   ShearFlowTest.cpp
+  HydrostaticTest.cpp
+  ConservationTest.cpp
+  ImpactWallTest.cpp
 )
 target_link_libraries(splat_physics_tests PRIVATE splat_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(splat_physics_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 // momentum, Eq. 2 (symmetric pressure term and the viscous term: the study's stress Eq. 3 or Morris
 // et al. 1997), Monaghan artificial viscosity and artificial stress, gravity; and the continuity
 // rate with the optional delta-SPH density diffusion (Molteni & Colagrossi 2009).
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -31,6 +32,7 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
   const bool as = hs.artificial_stress > 0.0;
   const double inv_wdx = as ? 1.0 / kernel.W(hs.dx) : 0.0;
   const std::uint32_t first_wall = static_cast<std::uint32_t>(nf);
+  const double wall_r0 = 0.75 * hs.dx, wall_D = 0.01 * c0 * c0;  // wall repulsion (below)
   // Artificial stress R_i = eps |p_i|/rho_i^2 for p_i < 0 (Monaghan 2000, isotropic form).
   auto stressR = [&](std::size_t j) {
     const double pj = ps.p[j];
@@ -56,8 +58,11 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
       const double F = kernel.gradFactor(r);
       const Vec gradW = F * d;
       const double mj = ps.m[j], rhoj = ps.rho[j];
-      // Pressure, Eq. 2: -m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij.
-      double scalar = pi_r2 + ps.p[j] / (rhoj * rhoj);
+      // Pressure, Eq. 2: -m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij. A wall only pushes: in a
+      // fluid-wall pair negative pressures count as 0, so that tension (free-surface deficit, a
+      // rebounding drop) never pulls fluid into the substrate; adhesion is the surface-tension models' job.
+      double scalar = wall ? (std::max(ps.p[i], 0.0) / (rhoi * rhoi) + std::max(ps.p[j], 0.0) / (rhoj * rhoj))
+                           : pi_r2 + ps.p[j] / (rhoj * rhoj);
       // Physical velocity difference (walls are at rest); the ghost velocity is for viscosity.
       const Vec vij = wall ? Vec(vi - ps.vwall[j]) : Vec(vi - ps.v[j]);
       const double vr = vij.dot(d);
@@ -71,6 +76,15 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
         scalar += (Ri + stressR(j)) * f2 * f2;
       }
       acc -= (mj * scalar) * gradW;
+      if (wall && r < wall_r0) {
+        // Safety net against wall crossing (Monaghan 1994, Eq. 4.2 form, exponents 12 and 4):
+        // f = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 with r0 = 0.75 dx, D = (0.1 c0)^2 (the design speed
+        // squared). A resting or compressed fluid row sits >= 0.98 dx from the first wall row, so it
+        // acts only on a particle that is about to cross, e.g. a 300 m/s impact jet tip whose pressure
+        // is ~0 and that the Adami wall pressure alone does not stop.
+        const double q2 = wall_r0 * wall_r0 / r2, q4 = q2 * q2;
+        acc += (wall_D * (q4 * q4 * q4 - q4) / r2) * d;
+      }
       if (!wall || hs.no_slip) {
         if (newtonian) {
           // Eq. 2 viscous term: + m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad_i W_ij (wall: tau_j = tau_i).

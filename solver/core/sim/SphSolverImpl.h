@@ -8,6 +8,7 @@
 #include "physics/DensitySummation.h"
 #include "physics/ModelFactory.h"
 #include "physics/MomentumEquation.h"
+#include "physics/SubstrateRepulsion.h"
 #include "physics/ViscousStress.h"
 #include "physics/WallExtrapolation.h"
 #include "sim/SphSolver.h"
@@ -125,14 +126,21 @@ void SphSolver<D, K>::evaluate() {
   StabilityGuard::checkKinematics(ps_, eos_.soundSpeed(), slab_, steps_);
   search_.update(ps_);
   const long nf = static_cast<long>(ps_.fluidCount());
-  if (hs_.density == DensityModel::Summation) summationDensity(ps_, search_, kernel_);
+  const bool summation = hs_.density == DensityModel::Summation;
+  if (summation) summationDensity(ps_, search_, kernel_);
+  // Free-surface clamp (summation only): within a support of a free surface Eq. 1 misses the empty
+  // side and gives rho < rho0 with no compression; the Tait EOS would turn that geometric deficit
+  // into a tension of up to -B = -rho0 c0^2/7 that makes a drop at rest explode (measured: a 2D drop
+  // at c0 = 20 m/s flew apart at 4 m/s) and pulls it into walls. The EOS sees max(rho, rho0).
+  const double rho0 = eos_.rho0();
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < nf; ++i) ps_.p[i] = eos_.pressure(ps_.rho[i]);
+  for (long i = 0; i < nf; ++i) ps_.p[i] = eos_.pressure(summation ? std::max(ps_.rho[i], rho0) : ps_.rho[i]);
   Context ctx = context(last_dt_);
   for (auto& m : models_) m->beforeForces(ctx);
   extrapolateToWalls(ps_, search_, kernel_, eos_, hs_);
   if (hs_.viscosity == ViscosityModel::NewtonianStress) viscousStress(ps_, search_, kernel_, tau_);
   momentumEquation(ps_, search_, kernel_, eos_, hs_, tau_);
+  substrateRepulsion(ps_, slab_, hs_.dx, eos_.soundSpeed());
   for (auto& m : models_) m->addForces(ctx);
   pair_evaluations_ += search_.pairCount(0, nf);
   // Maxima for the next dt and a blow-up check.
