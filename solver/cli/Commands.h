@@ -13,5 +13,6 @@ void addCheckCommand(CLI::App& app, int& exit_code);
 void addCaseFormatCommand(CLI::App& app, int& exit_code);
 void addMetricsCommand(CLI::App& app, int& exit_code);  // MetricsCommand.cpp (filters)
 void addRenderCommand(CLI::App& app, int& exit_code);   // RenderCommand.cpp (pvbatch launcher)
+void addBenchCommand(CLI::App& app, int& exit_code);    // BenchCommand.cpp (core benchmark)
 
 }  // namespace splat::cli

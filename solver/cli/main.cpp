@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   cli::addCaseFormatCommand(app, exit_code);
   cli::addMetricsCommand(app, exit_code);
   cli::addRenderCommand(app, exit_code);
+  cli::addBenchCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

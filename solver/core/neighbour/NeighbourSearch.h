@@ -50,6 +50,8 @@ class NeighbourSearch {
       list_.resize(static_cast<std::size_t>(n) * stride_);
       int worst = 0;
       const double s2 = grid_.support() * grid_.support();
+      const bool row0 = !grid_.periodic(0);  // axis-0 rows contiguous (see below)
+      const int n0 = grid_.cells(0);
 #pragma omp parallel for schedule(static) reduction(max : worst)
       for (long i = 0; i < n; ++i) {
         const bool fluid = i < nf;
@@ -57,9 +59,9 @@ class NeighbourSearch {
         const auto ci = grid_.coords(xi);
         std::uint32_t* out = &list_[static_cast<std::size_t>(i) * stride_];
         int k = 0;
-        auto scan = [&](const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& sorted,
-                        long cell) {
-          for (std::uint32_t s = start[cell]; s < start[cell + 1]; ++s) {
+        auto scanRange = [&](const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& sorted,
+                             long first_cell, long last_cell) {
+          for (std::uint32_t s = start[first_cell]; s < start[last_cell + 1]; ++s) {
             const std::uint32_t j = sorted[s];
             if (j == static_cast<std::uint32_t>(i)) continue;
             const Vec d = grid_.separation(xi, ps.x[j]);
@@ -69,11 +71,24 @@ class NeighbourSearch {
             }
           }
         };
-        forEachOffset([&](const std::array<int, D>& off) {
-          const long cell = grid_.neighbourCell(ci, off);
-          if (cell < 0) return;
-          scan(fluid_start_, fluid_sorted_, cell);
-          if (fluid || wall_wall_) scan(wall_start_, wall_sorted_, cell);
+        // Rows of cells along axis 0 are consecutive in the sorted arrays: one scan per row
+        // (3 rows in 2D, 9 in 3D) instead of one per cell, unless axis 0 is periodic.
+        forEachRow([&](const std::array<int, D>& off) {
+          if (row0) {
+            const long cell = grid_.neighbourCell(ci, off);
+            if (cell < 0) return;
+            const long first = cell - std::min(ci[0], 1), last = cell + std::min(n0 - 1 - ci[0], 1);
+            scanRange(fluid_start_, fluid_sorted_, first, last);
+            if (fluid || wall_wall_) scanRange(wall_start_, wall_sorted_, first, last);
+            return;
+          }
+          std::array<int, D> o = off;
+          for (o[0] = -1; o[0] <= 1; ++o[0]) {
+            const long cell = grid_.neighbourCell(ci, o);
+            if (cell < 0) continue;
+            scanRange(fluid_start_, fluid_sorted_, cell, cell);
+            if (fluid || wall_wall_) scanRange(wall_start_, wall_sorted_, cell, cell);
+          }
         });
         count_[i] = k;
         worst = std::max(worst, k);
@@ -111,19 +126,17 @@ class NeighbourSearch {
   }
 
  private:
+  /// Offsets (0, o1[, o2]) of the rows of neighbour cells along axis 0.
   template <class F>
-  static void forEachOffset(F&& f) {
-    std::array<int, D> off;
+  static void forEachRow(F&& f) {
+    std::array<int, D> off{};
     if constexpr (D == 2) {
-      for (off[1] = -1; off[1] <= 1; ++off[1])
-        for (off[0] = -1; off[0] <= 1; ++off[0]) f(off);
+      for (off[1] = -1; off[1] <= 1; ++off[1]) f(off);
     } else {
       for (off[2] = -1; off[2] <= 1; ++off[2])
-        for (off[1] = -1; off[1] <= 1; ++off[1])
-          for (off[0] = -1; off[0] <= 1; ++off[0]) f(off);
+        for (off[1] = -1; off[1] <= 1; ++off[1]) f(off);
     }
   }
-
   void countingSort(long first, long last, std::vector<std::uint32_t>& start,
                     std::vector<std::uint32_t>& sorted) const {
     const long nc = grid_.cellCount();
