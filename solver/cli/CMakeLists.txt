@@ -1,5 +1,5 @@
 # splatsph: the command line (needs the VTK I/O layer).
 add_executable(splatsph main.cpp RunCommand.cpp CheckCommand.cpp VtpFrameSink.cpp MetricsCommand.cpp
-  RenderCommand.cpp BenchCommand.cpp)
+  RenderCommand.cpp BenchCommand.cpp CalibrateCommand.cpp)
 target_link_libraries(splatsph PRIVATE splat_app splat_io splat_core CLI11::CLI11 splat_metrics_command)
 splat_warnings(splatsph)

@@ -14,5 +14,6 @@ void addCaseFormatCommand(CLI::App& app, int& exit_code);
 void addMetricsCommand(CLI::App& app, int& exit_code);  // MetricsCommand.cpp (filters)
 void addRenderCommand(CLI::App& app, int& exit_code);   // RenderCommand.cpp (pvbatch launcher)
 void addBenchCommand(CLI::App& app, int& exit_code);    // BenchCommand.cpp (core benchmark)
+void addCalibrateCommand(CLI::App& app, int& exit_code);  // CalibrateCommand.cpp (surface tension)
 
 }  // namespace splat::cli

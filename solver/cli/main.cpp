@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::addMetricsCommand(app, exit_code);
   cli::addRenderCommand(app, exit_code);
   cli::addBenchCommand(app, exit_code);
+  cli::addCalibrateCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -114,8 +114,10 @@ struct PhysicsSpec {
   std::string calibration_file;        ///< epsilon <-> sigma relation from `splatsph calibrate`
   bool stop_when_solid = true;         ///< end the run once no particle is liquid or mushy
   bool freeze_quiescent = true;        ///< freeze the quiescent splat, then step at the thermal limit
-  double quiescent_speed_ratio = 0.02; ///< quiescent: max droplet speed < ratio x droplet.speed ...
+  double quiescent_speed_ratio = 0.02; ///< quiescent: rms droplet speed < ratio x droplet.speed ...
   double quiescent_duration = 2e-6;    ///< ... for this long, s
+  bool freeze_ejecta = true;           ///< freeze droplet particles that leave the box over the substrate
+  double ejecta_height_ratio = 2.0;    ///< that box's height / droplet diameter
 };
 
 struct OutputSpec {

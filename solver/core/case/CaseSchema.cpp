@@ -108,8 +108,10 @@ Schema<Case> makeCaseSchema() {
   s.string("physics.calibration_file", [](C& c) -> std::string& { return c.physics.calibration_file; }, "epsilon-sigma relation from `splatsph calibrate` (relative to the case file)");
   s.boolean("physics.stop_when_solid", [](C& c) -> bool& { return c.physics.stop_when_solid; }, "end the run when no droplet particle is liquid or mushy");
   s.boolean("physics.freeze_quiescent", [](C& c) -> bool& { return c.physics.freeze_quiescent; }, "once the liquid is quiescent, freeze every droplet particle and step at the thermal dt limit alone (docs/physics-models.md)");
-  s.number("physics.quiescent_speed_ratio", [](C& c) -> double& { return c.physics.quiescent_speed_ratio; }, "", "quiescent: max droplet speed below this fraction of droplet.speed", 0, 1);
+  s.number("physics.quiescent_speed_ratio", [](C& c) -> double& { return c.physics.quiescent_speed_ratio; }, "", "quiescent: rms speed of the moving droplet particles below this fraction of droplet.speed", 0, 1);
   s.number("physics.quiescent_duration", [](C& c) -> double& { return c.physics.quiescent_duration; }, "s", "quiescent: for at least this long", 0, kInf);
+  s.boolean("physics.freeze_ejecta", [](C& c) -> bool& { return c.physics.freeze_ejecta; }, "freeze droplet particles that leave the box over the substrate (footprint x ejecta_height_ratio d): they no longer hold stop_when_solid or the quiescence test (docs/physics-models.md)");
+  s.number("physics.ejecta_height_ratio", [](C& c) -> double& { return c.physics.ejecta_height_ratio; }, "", "height of the ejecta box over the substrate / droplet diameter", 0.1, 1e3);
 
   // output
   s.string("output.directory", [](C& c) -> std::string& { return c.output.directory; }, "output folder (default: out/<name>)");

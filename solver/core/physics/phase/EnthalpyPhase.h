@@ -7,16 +7,23 @@
 //    is released again;
 //  - an optional mushy-zone viscosity ramp mu = mu_l F^(1 - f), F = physics.mushy_viscosity_factor;
 //  - the run is finished once no droplet particle is liquid or mushy (physics.stop_when_solid);
-//  - not solving what has stopped moving (physics.freeze_quiescent): once the largest speed of the
-//    unfrozen droplet particles stays below quiescent_speed_ratio x droplet.speed for
+//  - not solving what has stopped moving (physics.freeze_quiescent): once the rms speed of the
+//    unfrozen droplet particles (rms) stays below quiescent_speed_ratio x droplet.speed for
 //    quiescent_duration, every droplet particle is frozen for the rest of the run and the stepper
 //    steps at the thermal limit alone (hydrodynamicsStopped); likewise once all are solid;
 //  - a particle that freezes turns its kinetic energy into internal energy (u += |v|^2/2), so the
 //    energy budget stays closed;
+//  - ejecta (physics.freeze_ejecta): a droplet particle that leaves the box over the substrate
+//    (its footprint, up to ejecta_height_ratio x d above it) is frozen where it is and no longer
+//    holds the run open; without an ambient gas or radiation it could neither cool nor stop, so
+//    stop_when_solid and the quiescence test would wait for it forever; likewise, once the quiescent
+//    splat is frozen, droplet particles with no chain of neighbours to the substrate;
 //  (the core's diagnostics sum the mass fractions of the three phases from the Phase field).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/Error.h"
 #include "physics/PhysicsModel.h"
@@ -36,7 +43,13 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
         heat_(c.physics.heat != HeatModel::None),
         quiescent_on_(c.physics.freeze_quiescent && c.droplet.enabled && c.droplet.speed > 0),
         quiet_speed_(c.physics.quiescent_speed_ratio * c.droplet.speed),
-        quiet_time_(c.physics.quiescent_duration) {}
+        quiet_time_(c.physics.quiescent_duration),
+        eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled) {
+    const double d = c.droplet.diameter;
+    half_[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
+    half_[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
+    top_ = c.physics.ejecta_height_ratio * d;
+  }
 
   /// Time at which the quiescent splat was frozen (negative: not yet).
   double frozenSince() const { return frozen_at_; }
@@ -53,6 +66,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
 
   void initialise(Context& ctx) override {
     f_ = ThermalFields::find(ctx.particles);
+    ejected_ = ctx.particles.addField("Ejected", 0.0, 1, ArrayType::Int32, false);
     if (f_.phase < 0 || f_.f < 0)
       throw CaseError(ctx.cs.source_file, 0, "physics.phase",
                       "phase change needs a heat model for the particle energy; set physics.heat");
@@ -63,8 +77,9 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   bool finished(const Context& ctx) const override {
     if (!stop_) return false;
     const auto& ph = ctx.particles.fields.values(f_.phase);
+    const auto& ej = ctx.particles.fields.values(ejected_);
     for (std::size_t i = 0; i < ctx.particles.fluidCount(); ++i)
-      if (ph[i] != static_cast<double>(Phase::Solid)) return false;
+      if (ph[i] != static_cast<double>(Phase::Solid) && ej[i] == 0.0) return false;
     return ctx.particles.fluidCount() > 0;
   }
 
@@ -74,14 +89,19 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     const auto& ph = ps.fields.values(f_.phase);
     const auto& fl = ps.fields.values(f_.f);
     auto& u = ps.fields.values(f_.u);
+    auto& ej = ps.fields.values(ejected_);
     const long nf = static_cast<long>(ps.fluidCount());
     const bool ramp = ramp_ > 1.0;
-    if (quiescent_on_ && frozen_at_ < 0) watchQuiescence(ctx);
+    if (quiescent_on_ && frozen_at_ < 0) {
+      watchQuiescence(ctx);
+      if (frozen_at_ >= 0 && eject_) markDetached(ctx);
+    }
     const bool all = frozen_at_ >= 0;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nf; ++i) {
       const bool solid = ph[i] == static_cast<double>(Phase::Solid);
-      if (all || (solid_is_wall_ && solid)) {
+      if (eject_ && ej[i] == 0.0 && outsideBox(ps.x[i])) ej[i] = 1.0;
+      if (ej[i] != 0.0 || all || (solid_is_wall_ && solid)) {
         if (!ps.frozen[i]) {
           u[i] += 0.5 * ps.v[i].squaredNorm();  // its kinetic energy stays in the budget as heat
           ps.v[i].setZero();
@@ -94,13 +114,56 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     }
   }
 
-  /// Starts the quiescence clock when the unfrozen droplet particles are all slow; freezes on expiry.
+  bool outsideBox(const VecD<D>& x) const {
+    for (int a = 0; a < D - 1; ++a)
+      if (std::abs(x[a]) > half_[a]) return true;
+    return x[D - 1] > top_;
+  }
+
+  /// When the splat is frozen for good: droplet particles with no chain of neighbours (kernel
+  /// support) to the substrate can never conduct their heat away; they count as ejecta.
+  void markDetached(Context& ctx) {
+    auto& ps = ctx.particles;
+    auto& ej = ps.fields.values(ejected_);
+    const std::size_t nf = ps.fluidCount();
+    std::vector<std::uint8_t> reached(nf, 0);
+    std::vector<std::size_t> queue;
+    for (std::size_t i = 0; i < nf; ++i) {
+      if (ej[i] != 0.0) continue;
+      const std::uint32_t* nb = ctx.search.neighbours(i);
+      for (int k = 0; k < ctx.search.count(i); ++k)
+        if (nb[k] >= nf) {
+          reached[i] = 1;
+          queue.push_back(i);
+          break;
+        }
+    }
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const std::size_t i = queue[q];
+      const std::uint32_t* nb = ctx.search.neighbours(i);
+      for (int k = 0; k < ctx.search.count(i); ++k) {
+        const std::uint32_t j = nb[k];
+        if (j < nf && !reached[j] && ej[j] == 0.0) {
+          reached[j] = 1;
+          queue.push_back(j);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < nf; ++i)
+      if (!reached[i]) ej[i] = 1.0;
+  }
+
+  /// Starts the quiescence clock when the unfrozen droplet particles are slow (their rms speed:
+  /// a few slow strays must not hold the splat open); freezes on expiry.
   void watchQuiescence(const Context& ctx) {
     const auto& ps = ctx.particles;
-    double vmax2 = 0.0;
+    double mv2 = 0.0, m = 0.0;
     for (std::size_t i = 0; i < ps.fluidCount(); ++i)
-      if (!ps.frozen[i]) vmax2 = std::max(vmax2, ps.v[i].squaredNorm());
-    if (vmax2 >= quiet_speed_ * quiet_speed_) {
+      if (!ps.frozen[i]) {
+        mv2 += ps.m[i] * ps.v[i].squaredNorm();
+        m += ps.m[i];
+      }
+    if (m > 0 && mv2 >= m * quiet_speed_ * quiet_speed_) {
       quiet_from_ = -1.0;
       return;
     }
@@ -113,6 +176,9 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   bool stop_, heat_, quiescent_on_;
   double quiet_speed_, quiet_time_;
   double quiet_from_ = -1.0, frozen_at_ = -1.0;
+  bool eject_;
+  double half_[2] = {0, 0}, top_ = 0.0;
+  int ejected_ = -1;
   ThermalFields f_;
 };
 
