@@ -20,4 +20,6 @@ add_executable(splat_physics_tests
 target_link_libraries(splat_physics_tests PRIVATE splat_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(splat_physics_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")
 splat_warnings(splat_physics_tests)
-gtest_discover_tests(splat_physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
+# Passive OpenMP waiting: on a shared 2-core machine spinning threads cost 8x (docs/performance.md).
+gtest_discover_tests(splat_physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
