@@ -227,14 +227,28 @@ ModeTwoResult measureModeTwo(const Case& base, double radius, double strength, c
       return q / static_cast<double>(ps.fluidCount());
     };
     const double q0 = moment();
+    std::vector<double> ts{t0}, qs{0.0};
+    for (int k = 1; k <= 240; ++k) {
+      advance(sim, t0 + k * 1.6 * T / 240);
+      ts.push_back(sim.time());
+      qs.push_back(moment() - q0);
+    }
+    // Crossings with hysteresis: the lattice adds a small fast ringing that crosses zero several
+    // times near each true crossing; a crossing counts once |Q| has passed 30 % of its largest
+    // excursion on the other side, and its time is the last zero crossing before that.
+    double amp = 0;
+    for (double q : qs) amp = std::max(amp, std::abs(q));
     std::vector<double> cross;
-    double t_prev = t0, q_prev = 0.0;
-    for (int k = 1; k <= 200; ++k) {
-      advance(sim, t0 + k * 1.6 * T / 200);
-      const double q = moment() - q0;
-      if (k > 1 && q_prev * q < 0) cross.push_back(t_prev + (sim.time() - t_prev) * q_prev / (q_prev - q));
-      t_prev = sim.time();
-      q_prev = q;
+    int state = 0;
+    double last_zero = t0;
+    for (std::size_t k = 1; k < qs.size(); ++k) {
+      if (qs[k - 1] * qs[k] < 0)
+        last_zero = ts[k - 1] + (ts[k] - ts[k - 1]) * qs[k - 1] / (qs[k - 1] - qs[k]);
+      const int now = qs[k] > 0.3 * amp ? 1 : (qs[k] < -0.3 * amp ? -1 : 0);
+      if (now != 0 && now != state) {
+        if (state != 0) cross.push_back(last_zero);
+        state = now;
+      }
     }
     if (log) {
       *log << "  mode 2: R = " << R * 1e6 << " um, Rayleigh period " << T * 1e6 << " us, crossings at";

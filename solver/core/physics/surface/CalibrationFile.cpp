@@ -118,7 +118,7 @@ void writeCalibrationFile(const std::string& path, const std::vector<Calibration
       << "spacing_exponent = " << r.spacing_exponent << "     # C ~ (spacing/dx)^exponent elsewhere\n"
       << "strength = " << r.strength << "           # strength used in the calibration runs\n"
       << "radii = " << list(r.radii) << "   # m\n"
-      << "pressures = " << list(r.pressures) << "   # Pa, interior pressure minus flat-interface pressure\n"
+      << "pressures = " << list(r.pressures) << "   # Pa, interior mechanical pressure (EOS + pair virial) at `strength`\n"
       << "laplace_rel_error = " << r.laplace_rel_error << "\n"
       << "period_rel_error = " << r.period_rel_error << "\n"
       << "adhesion = " << r.adhesion << "\n"
@@ -131,7 +131,8 @@ std::string calibrationPath(const Case& c) {
   const std::string& p = c.physics.calibration_file;
   if (p.empty()) return {};
   namespace fs = std::filesystem;
-  if (fs::path(p).is_absolute() || c.source_file.empty()) return p;
+  // CaseReader resolves it against the case's folder already; cases built in code may not.
+  if (fs::path(p).is_absolute() || c.source_file.empty() || fs::exists(p)) return p;
   return (fs::path(c.source_file).parent_path() / p).string();
 }
 
