@@ -15,7 +15,8 @@ namespace splat {
 
 template <int D, class K>
 void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K& kernel, const TaitEos& eos,
-                      const HydroSettings<D>& hs, const std::vector<MatD<D>>& tau) {
+                      const HydroSettings<D>& hs, const std::vector<MatD<D>>& tau,
+                      std::vector<double>& p_over_rho2) {
   using Vec = VecD<D>;
   using Mat = MatD<D>;
   const long nf = static_cast<long>(ps.fluidCount());
@@ -38,13 +39,19 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
     const double pj = ps.p[j];
     return pj < 0.0 ? -hs.artificial_stress * pj / (ps.rho[j] * ps.rho[j]) : 0.0;
   };
+  // p/rho^2 of every particle once per step instead of one division per pair.
+  const long n = static_cast<long>(ps.size());
+  p_over_rho2.resize(n);
+  double* pr2 = p_over_rho2.data();
+#pragma omp parallel for schedule(static)
+  for (long j = 0; j < n; ++j) pr2[j] = ps.p[j] / (ps.rho[j] * ps.rho[j]);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < nf; ++i) {
     const Vec xi = ps.x[i], vi = ps.v[i];
-    const double rhoi = ps.rho[i], pi_r2 = ps.p[i] / (rhoi * rhoi), mui = ps.mu[i];
+    const double rhoi = ps.rho[i], pi_r2 = pr2[i], mui = ps.mu[i];
     const double Ri = as ? stressR(i) : 0.0;
     Mat taui_r2 = Mat::Zero();
-    if (newtonian) taui_r2 = tau[i] / (rhoi * rhoi);
+    if (newtonian) taui_r2 = tau[i] * (1.0 / (rhoi * rhoi));
     Vec acc = hs.gravity;
     double drho = 0.0;
     const std::uint32_t* nb = ns.neighbours(i);
@@ -61,13 +68,14 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
       // Pressure, Eq. 2: -m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij. A wall only pushes: in a
       // fluid-wall pair negative pressures count as 0, so that tension (free-surface deficit, a
       // rebounding drop) never pulls fluid into the substrate; adhesion is the surface-tension models' job.
-      double scalar = wall ? (std::max(ps.p[i], 0.0) / (rhoi * rhoi) + std::max(ps.p[j], 0.0) / (rhoj * rhoj))
-                           : pi_r2 + ps.p[j] / (rhoj * rhoj);
+      double scalar = wall ? std::max(pi_r2, 0.0) + std::max(pr2[j], 0.0) : pi_r2 + pr2[j];
       // Physical velocity difference (walls are at rest); the ghost velocity is for viscosity.
       const Vec vij = wall ? Vec(vi - ps.vwall[j]) : Vec(vi - ps.v[j]);
       const double vr = vij.dot(d);
+      // 1/(r^2 + eta^2), shared by artificial viscosity, Morris and delta-SPH.
+      const double inv_r2e = (av && vr < 0.0) || morris || diffusion ? 1.0 / (r2 + eta2) : 0.0;
       if (av && vr < 0.0) {
-        const double muij = h * vr / (r2 + eta2);
+        const double muij = h * vr * inv_r2e;
         scalar += (-hs.av_alpha * c0 * muij + hs.av_beta * muij * muij) / (0.5 * (rhoi + rhoj));
       }
       if (as) {
@@ -88,17 +96,18 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
       if (!wall || hs.no_slip) {
         if (newtonian) {
           // Eq. 2 viscous term: + m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad_i W_ij (wall: tau_j = tau_i).
-          const Mat tj = wall ? Mat(tau[i] / (rhoj * rhoj)) : Mat(tau[j] / (rhoj * rhoj));
+          const double irho2 = 1.0 / (rhoj * rhoj);  // one division, not one per tensor entry
+          const Mat tj = wall ? Mat(tau[i] * irho2) : Mat(tau[j] * irho2);
           acc += mj * ((taui_r2 + tj) * gradW);
         } else if (morris) {
           // Morris, Fox & Zhu (1997) Eq. 8: m_j (mu_i + mu_j) x_ij . grad W / (rho_i rho_j (r^2 + eta^2)) v_ij.
           const Vec vg = vi - ps.v[j];
-          acc += (mj * (mui + ps.mu[j]) * F * r2 / (rhoi * rhoj * (r2 + eta2))) * vg;
+          acc += (mj * (mui + ps.mu[j]) * F * r2 * inv_r2e / (rhoi * rhoj)) * vg;
         }
       }
       if (continuity) {
         drho += mj * vij.dot(gradW);
-        if (diffusion && !wall) drho += delta_term * (rhoi - rhoj) * (mj / rhoj) * F * r2 / (r2 + eta2);
+        if (diffusion && !wall) drho += delta_term * (rhoi - rhoj) * (mj / rhoj) * F * r2 * inv_r2e;
       }
     }
     ps.a[i] = acc;

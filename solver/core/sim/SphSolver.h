@@ -69,6 +69,7 @@ class SphSolver final : public Simulation {
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<MatD<D>> tau_;
   std::vector<double> drho_old_;
+  std::vector<double> pr2_;  ///< p/rho^2 per particle (momentum scratch)
   SubstrateSlab<D> slab_;  ///< the substrate no fluid particle may pass (StabilityGuard)
   bool moving_walls_ = false;
   double time_ = 0.0, last_dt_ = 0.0;

@@ -139,7 +139,7 @@ void SphSolver<D, K>::evaluate() {
   for (auto& m : models_) m->beforeForces(ctx);
   extrapolateToWalls(ps_, search_, kernel_, eos_, hs_);
   if (hs_.viscosity == ViscosityModel::NewtonianStress) viscousStress(ps_, search_, kernel_, tau_);
-  momentumEquation(ps_, search_, kernel_, eos_, hs_, tau_);
+  momentumEquation(ps_, search_, kernel_, eos_, hs_, tau_, pr2_);
   substrateRepulsion(ps_, slab_, hs_.dx, eos_.soundSpeed());
   for (auto& m : models_) m->addForces(ctx);
   pair_evaluations_ += search_.pairCount(0, nf);
