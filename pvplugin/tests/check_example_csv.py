@@ -46,7 +46,10 @@ def main(splatsph, example, plugin, run, work):
     check(res.returncode == 0, "splatsph metrics exits 0 (got %d)" % res.returncode)
     ref_csv = os.path.join(run_copy, "metrics.csv")
     out_csv = os.path.join(work, "example.csv")
-    res = subprocess.run([sys.executable, example, pvd, "-o", out_csv, "--plugin", plugin],
+    # The example runs as users run it, under pvpython (sys.executable is ParaView's vtkpython
+    # stand-in, which is not installed as a file).
+    pvpython = os.environ.get("SPLAT_PVPYTHON") or shutil.which("pvpython") or sys.executable
+    res = subprocess.run([pvpython, "--dr", example, pvd, "-o", out_csv, "--plugin", plugin],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
     print(res.stdout)
     check(res.returncode == 0, "example exits 0 (got %d)" % res.returncode)

@@ -78,8 +78,11 @@ void writeFrameVtp(const Frame& frame, const std::string& path) {
   auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   w->SetFileName(tmp.c_str());
   w->SetInputData(pd);
-  w->SetDataModeToAppended();
-  w->EncodeAppendedDataOff();  // raw binary
+  // Binary (base64, zlib-compressed) inline, not appended: with expat >= 2.5.0-1+deb12u2 (Debian 12
+  // security updates: "reparse deferral", CVE-2023-52425) VTK 9.2's reader fails on appended data,
+  // raw or base64 ("not well-formed (invalid token)"), so appended frames do not open in
+  // ParaView 5.11 on an up-to-date Debian 12. VTK fixed its parser in 9.3.
+  w->SetDataModeToBinary();
   w->SetCompressorTypeToZLib();
   w->SetHeaderTypeToUInt64();
   if (w->Write() != 1) {

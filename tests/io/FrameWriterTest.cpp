@@ -99,7 +99,8 @@ TEST(FrameWriter, EveryContractArrayRoundTrips) {
   ss << in.rdbuf();
   const std::string text = ss.str();
   EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
-  EXPECT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+  EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
+  EXPECT_EQ(text.find("<AppendedData"), std::string::npos);  // appended data fail with Debian 12's current expat
   fs::remove_all(dir);
 }
 

@@ -47,7 +47,7 @@ fs::path writeSeries(const std::string& name) {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(makeFrame(s));
     w->SetFileName((dir / file).string().c_str());
-    w->SetDataModeToAppended();
+    w->SetDataModeToBinary();  // appended data fail with the current Debian 12 expat (FrameWriter.cpp)
     w->SetCompressorTypeToZLib();
     EXPECT_EQ(w->Write(), 1);
     pvd << "    <DataSet timestep=\"" << kTimes[f] << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
