@@ -48,6 +48,11 @@ TEST(Conservation, TranslatingDropKeepsMassMomentumAndShape) {
   const double D = 0.02, dx = D / 30, t_end = 0.05;
   const VecD<2> V(1.0, 0.5);
   Case c = freeDropCase(dx);
+  // Viscosity (Eq. 3 stress) and artificial viscosity on: for a rigid translation every term must
+  // vanish, which only holds if each uses velocity differences (Galilean invariance).
+  c.material.viscosity = 0.01;
+  c.numerics.viscosity = ViscosityModel::NewtonianStress;
+  c.numerics.artificial_viscosity_alpha = 0.1;
   Solver moving(c, disk(c, D, VecD<2>::Zero(), V));
   Solver resting(c, disk(c, D, VecD<2>::Zero(), VecD<2>::Zero()));
   const auto& pm = moving.particles();
