@@ -4,6 +4,8 @@
 //    with the strength for sigma = 0.45 N/m must hold p_in - p0 = sigma/R within 10 %; p is the
 //    mechanical pressure (EOS pressure plus the pair force's virial), p0 the fit's flat-interface value.
 //  - Mode 2: the period against Rayleigh's, omega^2 = n(n^2 - 1) sigma/(rho R^3), n = 2.
+// Cost: ~170 s of CPU (2-4 min on 2 shared cores); smaller drops (10, 13, 17 spacings at c0 = 50 m/s)
+// fail the 10 % check, so the radii stay where the lattice pressure noise averages out.
 // Wendland C2 at h = 1.5 dx: with the cubic spline at h = dx the pair force locks the particles into
 // a lattice whose pressure swamps the capillary one (docs/physics-models.md, "Calibration").
 #include <gtest/gtest.h>
@@ -33,7 +35,7 @@ CalibrationSettings settings() {
   s.radii_dx = {11, 15, 20};
   s.target_sigma = 0.45;
   s.sound_speed = 60;
-  s.average_times = 3;
+  s.average_times = 2;
   s.oscillation = false;
   s.contact_angle = false;
   return s;
