@@ -16,6 +16,7 @@ add_executable(splat_physics_tests
   HydrostaticTest.cpp
   ConservationTest.cpp
   ImpactWallTest.cpp
+  CavitationTest.cpp
 )
 target_link_libraries(splat_physics_tests PRIVATE splat_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(splat_physics_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")

@@ -133,18 +133,18 @@ INSTANTIATE_TEST_SUITE_P(
                       CollisionCase{ViscosityModel::NewtonianStress, DensityModel::Continuity, "StressContinuity"}),
     [](const auto& info) { return std::string(info.param.name); });
 
-TEST(Conservation, InviscidAcousticSloshingKeepsEnergy) {
-  // Fluid filling a doubly periodic box (no walls, no free surface, no viscosity, no artificial
-  // viscosity) starts on its lattice with v_x = U sin(2 pi x / L): the flow piles up into
-  // compression and sloshes kinetic energy into elastic energy and back. With summation density
-  // (Eq. 1) the density is a function of the positions and kick-drift-kick is symplectic, so
-  // E = sum_i m_i (|v_i|^2/2 + e(max(rho_i, rho0))) (e the Tait elastic energy of the pressure
-  // actually used, SphSolverImpl.h) stays within O(dt^2). A pressure force with a wrong factor k
-  // conserves k e + |v|^2/2 instead and fails. (With continuity density the stepper's energy error
-  // is first order in dt: 57 % at CFL 0.25, 9 % at 0.05 in this test; see docs/architecture.md.)
+// Fluid filling a doubly periodic box (no walls, no free surface, no viscosity, no artificial
+// viscosity) starts on its lattice with v_x = U sin(2 pi x / L): the flow piles up into compression
+// and sloshes kinetic energy into elastic energy and back. E = sum_i m_i (|v_i|^2/2 + e(rho_i^EOS))
+// (e the Tait elastic energy of the density the EOS actually sees: max(rho, rho0) with summation,
+// SphSolverImpl.h) is conserved by the semi-discrete equations, so its drift measures the stepper.
+// Returns the worst relative drift over two acoustic periods; kmin_over_E0 the lowest kinetic share.
+double acousticSloshingDrift(DensityModel density, double& kmin_over_E0, long& steps) {
   const double L = 0.05, dx = L / 25, c0 = 2.0, U = 0.05 * c0;
   Case c = freeDropCase(dx);
   c.numerics.sound_speed = c0;
+  c.numerics.density = density;
+  const bool summation = density == DensityModel::Summation;
   WendlandC2<2> k(c.smoothingLength());
   SceneBuilder<2> b(dx, c.material.density, 0.0, [k](double r) { return k.W(r); }, k.support());
   b.addFluidBox(VecD<2>(0, 0), VecD<2>(L, L), VecD<2>::Zero(), 300.0);
@@ -161,7 +161,7 @@ TEST(Conservation, InviscidAcousticSloshingKeepsEnergy) {
     double el = 0.0;
     for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
       kin += 0.5 * ps.m[i] * ps.v[i].squaredNorm();
-      el += ps.m[i] * sim.eos().elasticEnergy(std::max(ps.rho[i], rho0));
+      el += ps.m[i] * sim.eos().elasticEnergy(summation ? std::max(ps.rho[i], rho0) : ps.rho[i]);
     }
     return kin + el;
   };
@@ -175,11 +175,31 @@ TEST(Conservation, InviscidAcousticSloshingKeepsEnergy) {
     worst = std::max(worst, std::abs(energy(kin) - E0) / E0);
     kmin = std::min(kmin, kin);
   }
-  std::printf("acoustic sloshing: E0 = %.4e J/m, worst drift %.3f %% over %ld steps; kinetic energy fell to "
-              "%.0f %% of E0 (the rest was elastic)\n",
-              E0, 100 * worst, sim.stepCount(), 100 * kmin / E0);
-  EXPECT_LT(worst, 0.01);
-  EXPECT_LT(kmin, 0.8 * E0);  // the energy really sloshed into compression
+  kmin_over_E0 = kmin / E0;
+  steps = sim.stepCount();
+  std::printf("acoustic sloshing (%s): E0 = %.4e J/m, worst drift %.3f %% over %ld steps; kinetic energy fell "
+              "to %.0f %% of E0 (the rest was elastic)\n",
+              summation ? "summation" : "continuity", E0, 100 * worst, steps, 100 * kmin_over_E0);
+  return worst;
+}
+
+TEST(Conservation, InviscidAcousticSloshingKeepsEnergy) {
+  // Summation density (Eq. 1) is a function of the positions and kick-drift-kick is symplectic, so
+  // E stays within O(dt^2). A pressure force with a wrong factor k conserves k e + |v|^2/2 instead and fails.
+  double kmin = 0.0;
+  long steps = 0;
+  EXPECT_LT(acousticSloshingDrift(DensityModel::Summation, kmin, steps), 0.01);
+  EXPECT_LT(kmin, 0.8);  // the energy really sloshed into compression
+}
+
+TEST(Conservation, InviscidAcousticSloshingKeepsEnergyWithContinuityDensity) {
+  // Continuity density advanced like a position in the velocity Verlet step (trapezoid at the drift
+  // velocity, ContinuityDensity.h): time-reversible, second order. The old predictor-corrector
+  // (rho* = rho_n + dt drho_n for the forces) drifted 57 % here at CFL 0.25.
+  double kmin = 0.0;
+  long steps = 0;
+  EXPECT_LT(acousticSloshingDrift(DensityModel::Continuity, kmin, steps), 0.002);
+  EXPECT_LT(kmin, 0.8);
 }
 
 }  // namespace

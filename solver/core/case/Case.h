@@ -73,6 +73,7 @@ struct NumericsSpec {
   KernelType kernel = KernelType::CubicSpline;
   DensityModel density = DensityModel::Summation;
   double density_diffusion = 0.0;  ///< delta of delta-SPH (0: off; 0.1 typical)
+  double cavitation_pressure = 0.0;///< Pa; tension limit p >= -p_cav (continuity: density floor); 0: off
   double sound_speed = 0.0;        ///< c0, m/s (0: 10 x the scene's maximum speed)
   double eos_gamma = 7.0;
   double background_pressure = 0.0;///< Pa

@@ -69,6 +69,7 @@ Schema<Case> makeCaseSchema() {
   s.enumeration<KernelType>("numerics.kernel", [](C& c) -> KernelType& { return c.numerics.kernel; }, {"cubic_spline", "wendland_c2", "wendland_c4"}, "smoothing kernel (support 2h)");
   s.enumeration<DensityModel>("numerics.density", [](C& c) -> DensityModel& { return c.numerics.density; }, {"summation", "continuity"}, "density: summation (Eq. 1) or continuity equation");
   s.number("numerics.density_diffusion", [](C& c) -> double& { return c.numerics.density_diffusion; }, "", "delta-SPH density diffusion coefficient (continuity only; 0: off)", 0, 1);
+  s.number("numerics.cavitation_pressure", [](C& c) -> double& { return c.numerics.cavitation_pressure; }, "Pa", "tension limit p >= -p_cav (a cavitation pressure; 0: off). Continuity density is floored at the EOS inverse of -p_cav, so a stretched or detached particle keeps at most p_cav of tension (without it a pair that left each other's support keeps p ~ -0.3 B); with summation the free-surface clamp already gives p >= p_b, so it changes nothing there", 0, kInf);
   s.number("numerics.sound_speed", [](C& c) -> double& { return c.numerics.sound_speed; }, "m/s", "artificial sound speed c0 (0: 10 x maximum speed)", 0, kInf);
   s.number("numerics.eos_gamma", [](C& c) -> double& { return c.numerics.eos_gamma; }, "", "Tait exponent", 1, 10);
   s.number("numerics.background_pressure", [](C& c) -> double& { return c.numerics.background_pressure; }, "Pa", "background pressure added to the Tait EOS", 0, kInf);

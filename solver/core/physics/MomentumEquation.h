@@ -1,8 +1,8 @@
 #pragma once
 // The core pair loop of a step, in gather form (each fluid particle i sums over its neighbours j):
 // momentum, Eq. 2 (symmetric pressure term and the viscous term: the study's stress Eq. 3 or Morris
-// et al. 1997), Monaghan artificial viscosity and artificial stress, gravity; and the continuity
-// rate with the optional delta-SPH density diffusion (Molteni & Colagrossi 2009).
+// et al. 1997), Monaghan artificial viscosity and artificial stress, gravity. (The continuity rate
+// and delta-SPH are in physics/ContinuityDensity.h: the step needs them at other velocities.)
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -26,9 +26,6 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
   const double c0 = eos.soundSpeed();
   const bool newtonian = hs.viscosity == ViscosityModel::NewtonianStress;
   const bool morris = hs.viscosity == ViscosityModel::Morris;
-  const bool continuity = hs.density == DensityModel::Continuity;
-  const bool diffusion = continuity && hs.delta > 0.0;
-  const double delta_term = 2.0 * hs.delta * h * c0;
   const bool av = hs.av_alpha > 0.0 || hs.av_beta > 0.0;
   const bool as = hs.artificial_stress > 0.0;
   const double inv_wdx = as ? 1.0 / kernel.W(hs.dx) : 0.0;
@@ -53,7 +50,6 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
     Mat taui_r2 = Mat::Zero();
     if (newtonian) taui_r2 = tau[i] * (1.0 / (rhoi * rhoi));
     Vec acc = hs.gravity;
-    double drho = 0.0;
     const std::uint32_t* nb = ns.neighbours(i);
     const int cnt = ns.count(i);
     for (int k = 0; k < cnt; ++k) {
@@ -72,8 +68,8 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
       // Physical velocity difference (walls are at rest); the ghost velocity is for viscosity.
       const Vec vij = wall ? Vec(vi - ps.vwall[j]) : Vec(vi - ps.v[j]);
       const double vr = vij.dot(d);
-      // 1/(r^2 + eta^2), shared by artificial viscosity, Morris and delta-SPH.
-      const double inv_r2e = (av && vr < 0.0) || morris || diffusion ? 1.0 / (r2 + eta2) : 0.0;
+      // 1/(r^2 + eta^2), shared by artificial viscosity and Morris.
+      const double inv_r2e = (av && vr < 0.0) || morris ? 1.0 / (r2 + eta2) : 0.0;
       if (av && vr < 0.0) {
         const double muij = h * vr * inv_r2e;
         scalar += (-hs.av_alpha * c0 * muij + hs.av_beta * muij * muij) / (0.5 * (rhoi + rhoj));
@@ -105,13 +101,8 @@ void momentumEquation(ParticleSet<D>& ps, const NeighbourSearch<D>& ns, const K&
           acc += (mj * (mui + ps.mu[j]) * F * r2 * inv_r2e / (rhoi * rhoj)) * vg;
         }
       }
-      if (continuity) {
-        drho += mj * vij.dot(gradW);
-        if (diffusion && !wall) drho += delta_term * (rhoi - rhoj) * (mj / rhoj) * F * r2 * inv_r2e;
-      }
     }
     ps.a[i] = acc;
-    ps.drho[i] = drho;
   }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The weakly compressible SPH solver for one dimension D and kernel K (compile-time parameters,
 // one code path). Kick-drift-kick (velocity Verlet) time integration, adaptive or fixed dt.
-// Step: kick(dt/2) -> drift -> neighbours -> density -> EOS -> models.beforeForces -> walls ->
-// viscous stress -> momentum -> models.addForces -> kick(dt/2).
+// Step: kick(dt/2) -> drift -> neighbours -> density (continuity: ContinuityDensity.h) -> EOS ->
+// models.beforeForces -> walls -> viscous stress -> momentum -> models.addForces -> kick(dt/2).
 #include <functional>
 #include <memory>
 #include <vector>
@@ -49,13 +49,20 @@ class SphSolver final : public Simulation {
   const NeighbourSearch<D>& search() const { return search_; }
   /// The dt the next step would take and the limit that governs it.
   std::pair<double, std::string> nextDt() const;
-  /// Recomputes forces for the current state (after a test edits particles).
-  void refresh() { evaluate(); }
+  /// Recomputes forces (and continuity rates) for the current state (after a test edits particles).
+  void refresh() {
+    evaluate();
+    updateContinuityRates();
+  }
 
  private:
   void setUp(Scene<D> scene);
   void initialiseThermalFields(const std::vector<double>& temperature);
-  void evaluate();
+  /// Forces at the current positions; continuity_half_dt > 0 first completes the continuity
+  /// density of a step (ContinuityDensity.h) with that half step.
+  void evaluate(double continuity_half_dt = 0.0);
+  void updateContinuityRates();
+  void applyCavitationFloor();
   void kick(double dt_half);
   Context context(double dt);
 
@@ -68,7 +75,8 @@ class SphSolver final : public Simulation {
   TimeStepControl control_;
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<MatD<D>> tau_;
-  std::vector<double> drho_old_;
+  std::vector<double> drho_acc_, drho_diff_;  ///< continuity: R(x_n, a_n) and delta-SPH at step n
+  double rho_cavitation_ = 0.0;  ///< continuity: density floor from numerics.cavitation_pressure (0: none)
   std::vector<double> pr2_;  ///< p/rho^2 per particle (momentum scratch)
   SubstrateSlab<D> slab_;  ///< the substrate no fluid particle may pass (StabilityGuard)
   bool moving_walls_ = false;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/Error.h"
+#include "physics/ContinuityDensity.h"
 #include "physics/DensitySummation.h"
 #include "physics/ModelFactory.h"
 #include "physics/MomentumEquation.h"
@@ -76,6 +77,9 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
     slab_.half_extent[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
     if constexpr (D == 3) slab_.half_extent[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
   }
+  // Tension limit p >= -p_cav (cavitation): continuity density is floored at the EOS inverse of -p_cav.
+  if (c.numerics.cavitation_pressure > 0.0) rho_cavitation_ = eos_.density(-c.numerics.cavitation_pressure);
+  if (hs_.density == DensityModel::Continuity) applyCavitationFloor();
   for (std::size_t i = 0; i < ps_.fluidCount(); ++i) ps_.p[i] = eos_.pressure(ps_.rho[i]);
   initialiseThermalFields(scene.temperature);
   models_ = makeModels<D, K>(c);
@@ -85,6 +89,21 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
     for (auto& m : models_) search_.setWallWallPairs(search_.wallWallPairs() || m->needsWallWallPairs());
   }
   evaluate();
+  updateContinuityRates();
+}
+
+template <int D, class K>
+void SphSolver<D, K>::updateContinuityRates() {
+  if (hs_.density != DensityModel::Continuity) return;
+  continuityRates(ps_, search_, kernel_, eos_, hs_, drho_acc_, drho_diff_);
+}
+
+template <int D, class K>
+void SphSolver<D, K>::applyCavitationFloor() {
+  if (rho_cavitation_ <= 0.0) return;
+  const long nf = static_cast<long>(ps_.fluidCount());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nf; ++i) ps_.rho[i] = std::max(ps_.rho[i], rho_cavitation_);
 }
 
 template <int D, class K>
@@ -121,13 +140,17 @@ typename SphSolver<D, K>::Context SphSolver<D, K>::context(double dt) {
 }
 
 template <int D, class K>
-void SphSolver<D, K>::evaluate() {
+void SphSolver<D, K>::evaluate(double continuity_half_dt) {
   // Blow-up checks before the search (an escaped particle would make the cell grid absurd).
   StabilityGuard::checkKinematics(ps_, eos_.soundSpeed(), slab_, steps_);
   search_.update(ps_);
   const long nf = static_cast<long>(ps_.fluidCount());
   const bool summation = hs_.density == DensityModel::Summation;
   if (summation) summationDensity(ps_, search_, kernel_);
+  if (!summation && continuity_half_dt > 0.0) {
+    completeContinuityDensity(ps_, search_, kernel_, continuity_half_dt);
+    applyCavitationFloor();
+  }
   // Free-surface clamp (summation only): within a support of a free surface Eq. 1 misses the empty
   // side and gives rho < rho0 with no compression; the Tait EOS would turn that geometric deficit
   // into a tension of up to -B = -rho0 c0^2/7 that makes a drop at rest explode (measured: a 2D drop
@@ -135,6 +158,8 @@ void SphSolver<D, K>::evaluate() {
   const double rho0 = eos_.rho0();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < nf; ++i) ps_.p[i] = eos_.pressure(summation ? std::max(ps_.rho[i], rho0) : ps_.rho[i]);
+  // (With continuity the cavitation floor on rho already gives p >= -p_cav; with summation the clamp
+  // above gives p >= p_b, so numerics.cavitation_pressure changes nothing there.)
   Context ctx = context(last_dt_);
   for (auto& m : models_) m->beforeForces(ctx);
   extrapolateToWalls(ps_, search_, kernel_, eos_, hs_);
@@ -193,24 +218,35 @@ void SphSolver<D, K>::step() {
   const long nf = static_cast<long>(ps_.fluidCount());
   const long n = static_cast<long>(ps_.size());
   const int interval = case_.numerics.reorder_interval;
-  if (interval > 0 && steps_ > 0 && steps_ % interval == 0) ps_.permute(search_.cellOrder());
-
   const bool continuity = hs_.density == DensityModel::Continuity;
+  if (interval > 0 && steps_ > 0 && steps_ % interval == 0) {
+    const auto& order = search_.cellOrder();
+    ps_.permute(order);
+    if (continuity)
+      for (auto* a : {&drho_acc_, &drho_diff_}) {
+        std::vector<double> out(a->size());
+        for (std::size_t k = 0; k < out.size(); ++k) out[k] = (*a)[order[k]];  // fluid first in the order
+        a->swap(out);
+      }
+  }
+
   Context ctx = context(dt);
   kick(0.5 * dt);
   for (auto& m : models_) m->kick(ctx, 0.5 * dt);
-  // Drift; the continuity density is predicted with the old rate: rho* = rho_n + dt drho_n.
+  // Continuity (ContinuityDensity.h): first half of the trapezoid at x_n with v_{n+1/2}
+  // (= drho_n - Delta_n + dt/2 R(x_n, a_n)) and the whole delta-SPH step; completed in evaluate().
+  if (continuity) {
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nf; ++i)
+      ps_.rho[i] += 0.5 * dt * (ps_.drho[i] + drho_diff_[i] + 0.5 * dt * drho_acc_[i]);
+  }
+  // Drift.
   const auto& grid = search_.grid();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < nf; ++i) {
     if (ps_.frozen[i]) continue;
     ps_.x[i] += dt * ps_.v[i];
     if (grid.anyPeriodic()) grid.wrap(ps_.x[i]);
-  }
-  if (continuity) {
-    drho_old_.assign(ps_.drho.begin(), ps_.drho.begin() + nf);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) ps_.rho[i] += dt * ps_.drho[i];
   }
   if (moving_walls_)
     for (long w = nf; w < n; ++w) {
@@ -220,16 +256,11 @@ void SphSolver<D, K>::step() {
   time_ += dt;
   last_dt_ = dt;
   ++steps_;
-  evaluate();
-  // Second kick; continuity: rho_{n+1} = rho_n + dt/2 (drho_n + drho_{n+1}).
+  evaluate(continuity ? 0.5 * dt : 0.0);
   kick(0.5 * dt);
-  if (continuity) {
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i)
-      if (!ps_.frozen[i]) ps_.rho[i] += 0.5 * dt * (ps_.drho[i] - drho_old_[i]);
-  }
   Context ctx2 = context(dt);
   for (auto& m : models_) m->kick(ctx2, 0.5 * dt);
+  updateContinuityRates();  // at x_{n+1}, v_{n+1}, a_{n+1} for the next step
   control_.record(dt, governing);
 }
 
