@@ -33,7 +33,9 @@ TEST(EnergyBudget, ImpactConservesKineticInternalAndSubstrateHeat) {
               d0.kinetic_energy, d.kinetic_energy, d.substrate_heat, 100 * d.solid_fraction, worst, worst_ke,
               static_cast<int>(sim->stepCount()));
   EXPECT_GT(d.substrate_heat, 10 * d0.kinetic_energy);  // the droplet did touch and heat the substrate
-  EXPECT_GT(d.solid_fraction, 0.01);                      // and started to freeze
+  // ... and started to freeze, so that released latent heat is in the budget: at least one of the
+  // ~316 droplet particles is solid (0.9-1.3 % seen, i.e. 3-4 particles, depending on the thread count).
+  EXPECT_GT(d.solid_fraction, 0.003);
   EXPECT_LT(worst, 0.01);
   // Stricter than the 1 % of the total: the change measured against the kinetic energy alone.
   EXPECT_LT(worst_ke, 0.02);
