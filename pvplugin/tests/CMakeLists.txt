@@ -19,9 +19,11 @@ set(synthetic ${data}/synthetic/synthetic.pvd)
 set(smoke ${data}/smoke-2d/smoke-2d.pvd)
 set(xvfb_display 310)
 # splat_xvfb(<var>): a command prefix running under its own Xvfb (display search from a fresh -n).
+# -noreset: by default Xvfb resets when its last client disconnects, and a test that starts a second
+# pvbatch on the same display then sometimes loses the connection during the reset (abort, 134).
 macro(splat_xvfb var)
   math(EXPR xvfb_display "${xvfb_display} + 11")
-  set(${var} ${SPLAT_XVFB_RUN} -a -n ${xvfb_display} -s "-screen 0 1920x1080x24")
+  set(${var} ${SPLAT_XVFB_RUN} -a -n ${xvfb_display} -s "-screen 0 1920x1080x24 -noreset")
 endmacro()
 function(splat_pvbatch_test name)
   cmake_parse_arguments(T "" "" "COMMAND;FIXTURES;ENV;TIMEOUT" ${ARGN})
