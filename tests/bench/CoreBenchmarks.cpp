@@ -16,9 +16,10 @@
 #include "kernel/WendlandC2.h"
 #include "kernel/WendlandC4.h"
 #include "neighbour/NeighbourSearch.h"
-#include "physics/DensitySummation.h"
-#include "physics/MomentumEquation.h"
-#include "physics/WallExtrapolation.h"
+#include "physics/PairLoop.h"
+#include "physics/hydro/AdamiWalls.h"
+#include "physics/hydro/MomentumEquation.h"
+#include "physics/hydro/SummationDensity.h"
 #include "scene/SceneBuilder.h"
 #include "sim/Simulation.h"
 
@@ -61,7 +62,7 @@ struct DamBreakParts {
     const WendlandC2<D> k = kernel;
     ps = buildScene<D>(c, [k](double r) { return k.W(r); }, kernel.support()).particles;
     search.update(ps);
-    ps.permute(search.cellOrder());  // cell order, as the solver keeps it (numerics.reorder_interval)
+    ps.permute(search.reorderPermutation(ps));  // cell order, as the solver keeps it (numerics.reorder_interval)
     search.update(ps);
   }
   void counters(benchmark::State& state) const {
@@ -86,7 +87,9 @@ BENCHMARK_TEMPLATE(BM_NeighbourSearch, 3)->Unit(benchmark::kMillisecond)->UseRea
 template <int D>
 void BM_SummationDensity(benchmark::State& state) {
   DamBreakParts<D> d;
-  for (auto _ : state) summationDensity(d.ps, d.search, d.kernel);
+  SummationDensity<D, WendlandC2<D>> density;
+  const PairLoop<D> loop(d.ps, d.search);
+  for (auto _ : state) density.afterSearch(d.ps, loop, d.kernel, 0.0);
   d.counters(state);
 }
 BENCHMARK_TEMPLATE(BM_SummationDensity, 2)->Unit(benchmark::kMicrosecond)->UseRealTime();
@@ -97,16 +100,16 @@ template <int D>
 void BM_Momentum(benchmark::State& state) {
   DamBreakParts<D> d;
   const TaitEos eos(d.c.material.density, d.c.numerics.sound_speed, 7.0, 0.0);
-  HydroSettings<D> hs;
-  hs.viscosity = d.c.numerics.viscosity;
-  hs.av_alpha = d.c.numerics.artificial_viscosity_alpha;
-  hs.dx = d.c.numerics.spacing;
-  hs.gravity[D - 1] = -9.81;
-  std::vector<MatD<D>> tau;
-  std::vector<double> pr2;
+  VecD<D> gravity = VecD<D>::Zero();
+  gravity[D - 1] = -9.81;
+  const AdamiWalls<D, WendlandC2<D>> walls(d.c, gravity);
+  MomentumEquation<D, WendlandC2<D>> momentum;
+  momentum.configure(d.c, eos, d.kernel, gravity);
+  const PairLoop<D> loop(d.ps, d.search);
+  std::vector<MatD<D>> tau(d.ps.fluidCount(), MatD<D>::Zero());
   for (auto _ : state) {
-    extrapolateToWalls(d.ps, d.search, d.kernel, eos, hs);
-    momentumEquation(d.ps, d.search, d.kernel, eos, hs, tau, pr2);
+    walls.extrapolate(d.ps, loop, d.kernel, eos);
+    momentum.evaluate(d.ps, loop, d.kernel, MomentumInputs<D>{d.ps, &tau});
   }
   d.counters(state);
 }

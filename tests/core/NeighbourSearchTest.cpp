@@ -1,4 +1,5 @@
-// Neighbour search against brute force on random sets (fixed seeds, 2D and 3D, walls, periodic).
+// Neighbour search against brute force on random sets (fixed seeds, 2D and 3D, walls, periodic,
+// cells of one, a half and a third of a support), and the canonical order of its lists.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,10 +25,11 @@ ParticleSet<D> randomSet(int nfluid, int nwall, double box, unsigned seed) {
 }
 
 template <int D>
-void compareWithBruteForce(bool periodic, bool wall_wall, unsigned seed) {
+void compareWithBruteForce(bool periodic, bool wall_wall, unsigned seed, int cells_per_support = 1) {
   const double box = 1.0, support = 0.13;
   ParticleSet<D> ps = randomSet<D>(D == 2 ? 1500 : 3000, D == 2 ? 500 : 1000, box, seed);
   NeighbourSearch<D> ns(support);
+  ns.grid().setCellsPerSupport(cells_per_support);
   if (periodic) ns.grid().setPeriodic(0, 0.0, box);
   ns.setWallWallPairs(wall_wall);
   ns.update(ps);
@@ -43,6 +45,8 @@ void compareWithBruteForce(bool periodic, bool wall_wall, unsigned seed) {
       if (d.norm() < support) expected.insert(static_cast<std::uint32_t>(j));
     }
     for (int k = 0; k < ns.count(i); ++k) found.insert(ns.neighbours(i)[k]);
+    // Canonical order: ascending index, so pair sums do not depend on the search.
+    ASSERT_TRUE(std::is_sorted(ns.neighbours(i), ns.neighbours(i) + ns.count(i))) << "particle " << i;
     ASSERT_EQ(found.size(), static_cast<std::size_t>(ns.count(i))) << "duplicate neighbour of " << i;
     ASSERT_EQ(found, expected) << "particle " << i;
     total += ns.count(i);
@@ -55,6 +59,24 @@ TEST(NeighbourSearch, MatchesBruteForce3D) { compareWithBruteForce<3>(false, fal
 TEST(NeighbourSearch, MatchesBruteForceWallWall2D) { compareWithBruteForce<2>(false, true, 3u); }
 TEST(NeighbourSearch, MatchesBruteForcePeriodic2D) { compareWithBruteForce<2>(true, false, 4u); }
 TEST(NeighbourSearch, MatchesBruteForcePeriodic3D) { compareWithBruteForce<3>(true, true, 5u); }
+TEST(NeighbourSearch, MatchesBruteForceHalfCells2D) { compareWithBruteForce<2>(false, true, 6u, 2); }
+TEST(NeighbourSearch, MatchesBruteForceHalfCells3D) { compareWithBruteForce<3>(false, false, 7u, 2); }
+TEST(NeighbourSearch, MatchesBruteForceThirdCellsPeriodic2D) { compareWithBruteForce<2>(true, false, 8u, 3); }
+TEST(NeighbourSearch, MatchesBruteForceHalfCellsPeriodic3D) { compareWithBruteForce<3>(true, true, 9u, 2); }
+
+// The lists, and the re-sort permutation, are the same whatever the cell size.
+TEST(NeighbourSearch, ListsAndReorderDoNotDependOnCellSize) {
+  ParticleSet<3> ps = randomSet<3>(2000, 600, 1.0, 11u);
+  NeighbourSearch<3> a(0.13), b(0.13);
+  b.grid().setCellsPerSupport(2);
+  a.update(ps);
+  b.update(ps);
+  EXPECT_EQ(a.reorderPermutation(ps), b.reorderPermutation(ps));
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    ASSERT_EQ(a.count(i), b.count(i));
+    ASSERT_TRUE(std::equal(a.neighbours(i), a.neighbours(i) + a.count(i), b.neighbours(i))) << "particle " << i;
+  }
+}
 
 TEST(NeighbourSearch, CellOrderKeepsBlocksAndIds) {
   ParticleSet<2> ps = randomSet<2>(800, 200, 1.0, 7u);
@@ -62,7 +84,7 @@ TEST(NeighbourSearch, CellOrderKeepsBlocksAndIds) {
   for (std::size_t i = 0; i < ps.size(); ++i) ps.fields.values(f)[i] = 1000.0 + ps.id[i];
   NeighbourSearch<2> ns(0.1);
   ns.update(ps);
-  const auto order = ns.cellOrder();
+  const auto order = ns.reorderPermutation(ps);
   std::vector<VecD<2>> before(ps.x);
   ps.permute(order);
   ASSERT_EQ(ps.fluidCount(), 800u);

@@ -12,6 +12,7 @@ namespace splat {
 enum class KernelType { CubicSpline, WendlandC2, WendlandC4 };
 enum class DensityModel { Summation, Continuity };
 enum class ViscosityModel { NewtonianStress, Morris, None };
+enum class PressureTerm { Symmetric };
 enum class WallCondition { NoSlip, FreeSlip };
 enum class Lattice { Square, Hexagonal };
 enum class DropletShape { Auto, Sphere, Disk };
@@ -78,10 +79,12 @@ struct NumericsSpec {
   double eos_gamma = 7.0;
   double background_pressure = 0.0;///< Pa
   ViscosityModel viscosity = ViscosityModel::NewtonianStress;
+  PressureTerm pressure_term = PressureTerm::Symmetric;
   double artificial_viscosity_alpha = 0.0;
   double artificial_viscosity_beta = 0.0;
   double artificial_stress = 0.0;  ///< epsilon of Monaghan (2000); 0: off, 0.2 typical
   int reorder_interval = 50;       ///< steps between spatial re-sorts of particles
+  int cells_per_support = 1;       ///< neighbour-search cells per kernel support (speed only: results do not depend on it)
 };
 
 struct TimeSpec {

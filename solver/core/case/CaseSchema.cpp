@@ -74,10 +74,12 @@ Schema<Case> makeCaseSchema() {
   s.number("numerics.eos_gamma", [](C& c) -> double& { return c.numerics.eos_gamma; }, "", "Tait exponent", 1, 10);
   s.number("numerics.background_pressure", [](C& c) -> double& { return c.numerics.background_pressure; }, "Pa", "background pressure added to the Tait EOS", 0, kInf);
   s.enumeration<ViscosityModel>("numerics.viscosity", [](C& c) -> ViscosityModel& { return c.numerics.viscosity; }, {"newtonian_stress", "morris", "none"}, "viscosity: full Newtonian stress (Eq. 3), Morris laminar, or none");
+  s.enumeration<PressureTerm>("numerics.pressure_term", [](C& c) -> PressureTerm& { return c.numerics.pressure_term; }, {"symmetric"}, "pressure term of the momentum equation: the study's symmetric form (Eq. 2)");
   s.number("numerics.artificial_viscosity_alpha", [](C& c) -> double& { return c.numerics.artificial_viscosity_alpha; }, "", "Monaghan artificial viscosity alpha", 0, 10);
   s.number("numerics.artificial_viscosity_beta", [](C& c) -> double& { return c.numerics.artificial_viscosity_beta; }, "", "Monaghan artificial viscosity beta", 0, 10);
   s.number("numerics.artificial_stress", [](C& c) -> double& { return c.numerics.artificial_stress; }, "", "Monaghan (2000) artificial stress epsilon (0: off)", 0, 1);
   s.integer<int>("numerics.reorder_interval", [](C& c) -> int& { return c.numerics.reorder_interval; }, "steps between spatial re-sorts (0: never)", 0, 1e9);
+  s.integer<int>("numerics.cells_per_support", [](C& c) -> int& { return c.numerics.cells_per_support; }, "neighbour-search cells per kernel support along each axis (speed only: neighbour lists are in canonical order, so results do not depend on it)", 1, 4);
 
   // time
   s.number("time.end", [](C& c) -> double& { return c.time.end; }, "s", "physical end time", 0, kInf, true);

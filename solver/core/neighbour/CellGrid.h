@@ -1,6 +1,7 @@
 #pragma once
-// Uniform grid of cells one kernel support wide over the particles' bounding box, with optional
-// periodic axes. Cells are numbered row-major with axis 0 fastest.
+// Uniform grid of cells over the particles' bounding box, with optional periodic axes. A cell is
+// 1/cellsPerSupport() of a kernel support wide, so a particle's neighbours lie within
+// cellsPerSupport() cells along each axis. Cells are numbered row-major with axis 0 fastest.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -37,6 +38,12 @@ class CellGrid {
   double periodLength(int axis) const { return period_len_[axis]; }
   double periodLow(int axis) const { return period_lo_[axis]; }
   double support() const { return support_; }
+  /// Cells per kernel support along each axis (1: cells one support wide; 2: half as wide).
+  int cellsPerSupport() const { return per_support_; }
+  void setCellsPerSupport(int k) {
+    if (k < 1 || k > 4) throw std::invalid_argument("cells per support must be 1 to 4");
+    per_support_ = k;
+  }
 
   /// Wraps a position into the periodic box.
   void wrap(Vec& x) const {
@@ -63,13 +70,14 @@ class CellGrid {
   void fit(Vec lo, Vec hi) {
     long total = 1;
     for (int a = 0; a < D; ++a) {
+      const double cell = support_ / per_support_;
       if (periodic_[a]) {
         lo[a] = period_lo_[a];
-        n_[a] = static_cast<int>(std::floor(period_len_[a] / support_));
+        n_[a] = static_cast<int>(std::floor(period_len_[a] / cell));
         size_[a] = period_len_[a] / n_[a];
       } else {
-        n_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / support_)) + 1);
-        size_[a] = support_;
+        n_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / cell)) + 1);
+        size_[a] = cell;
       }
       inv_size_[a] = 1.0 / size_[a];
       lo_[a] = lo[a];
@@ -115,6 +123,7 @@ class CellGrid {
 
  private:
   double support_;
+  int per_support_ = 1;
   std::array<bool, D> periodic_;
   bool any_periodic_ = false;
   Vec period_lo_, period_len_;

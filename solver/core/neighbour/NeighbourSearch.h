@@ -1,9 +1,11 @@
 #pragma once
 // Cell-linked list with a counting sort into cell order, and compact per-particle neighbour lists
-// (fixed stride) rebuilt every step. Fluid particles see fluid and wall neighbours; wall particles
+// (fixed stride, canonical order: ascending index) rebuilt every step. Fluid particles see fluid and wall neighbours; wall particles
 // see fluid neighbours only, unless wall-wall pairs are requested (conducting substrate).
 #include <algorithm>
 #include <cstdint>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "neighbour/CellGrid.h"
@@ -36,11 +38,14 @@ class NeighbourSearch {
     cell_.resize(n);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(grid_.cellOf(ps.x[i]));
-    countingSort(0, nf, fluid_start_, fluid_sorted_);
-    countingSort(nf, n, wall_start_, wall_sorted_);
+    countingSort(cell_, grid_.cellCount(), 0, nf, fluid_start_, fluid_sorted_);
+    countingSort(cell_, grid_.cellCount(), nf, n, wall_start_, wall_sorted_);
   }
 
   /// Builds the neighbour lists of all particles for the current positions (after sortIntoCells).
+  /// Each list is in canonical order, ascending particle index (fluid before wall), whatever the
+  /// cell size or scan order: every pair sum then adds its terms in an order that depends on the
+  /// particles alone, so a change to the search never changes a result.
   void buildLists(const ParticleSet<D>& ps) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
@@ -52,6 +57,7 @@ class NeighbourSearch {
       const double s2 = grid_.support() * grid_.support();
       const bool row0 = !grid_.periodic(0);  // axis-0 rows contiguous (see below)
       const int n0 = grid_.cells(0);
+      const int reach = grid_.cellsPerSupport();
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : worst)
       for (long i = 0; i < n; ++i) {
         const bool fluid = i < nf;
@@ -72,24 +78,28 @@ class NeighbourSearch {
           }
         };
         // Rows of cells along axis 0 are consecutive in the sorted arrays: one scan per row
-        // (3 rows in 2D, 9 in 3D) instead of one per cell, unless axis 0 is periodic.
-        forEachRow([&](const std::array<int, D>& off) {
-          if (row0) {
-            const long cell = grid_.neighbourCell(ci, off);
-            if (cell < 0) return;
-            const long first = cell - std::min(ci[0], 1), last = cell + std::min(n0 - 1 - ci[0], 1);
-            scanRange(fluid_start_, fluid_sorted_, first, last);
-            if (fluid || wall_wall_) scanRange(wall_start_, wall_sorted_, first, last);
-            return;
-          }
-          std::array<int, D> o = off;
-          for (o[0] = -1; o[0] <= 1; ++o[0]) {
-            const long cell = grid_.neighbourCell(ci, o);
-            if (cell < 0) continue;
-            scanRange(fluid_start_, fluid_sorted_, cell, cell);
-            if (fluid || wall_wall_) scanRange(wall_start_, wall_sorted_, cell, cell);
-          }
-        });
+        // ((2 reach + 1)^(D-1) rows) instead of one per cell, unless axis 0 is periodic. Fluid
+        // rows first, then wall rows: in a list of particles kept in cell order that is already
+        // ascending, and the sort below has little to do.
+        auto scanBlock = [&](const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& sorted) {
+          forEachRow(reach, [&](const std::array<int, D>& off) {
+            if (row0) {
+              const long cell = grid_.neighbourCell(ci, off);
+              if (cell < 0) return;
+              const long first = cell - std::min(ci[0], reach), last = cell + std::min(n0 - 1 - ci[0], reach);
+              scanRange(start, sorted, first, last);
+              return;
+            }
+            std::array<int, D> o = off;
+            for (o[0] = -reach; o[0] <= reach; ++o[0]) {
+              const long cell = grid_.neighbourCell(ci, o);
+              if (cell >= 0) scanRange(start, sorted, cell, cell);
+            }
+          });
+        };
+        scanBlock(fluid_start_, fluid_sorted_);
+        if (fluid || wall_wall_) scanBlock(wall_start_, wall_sorted_);
+        if (k <= stride_) insertionSort(out, k);
         count_[i] = k;
         worst = std::max(worst, k);
       }
@@ -114,10 +124,30 @@ class NeighbourSearch {
     return s;
   }
 
-  /// Permutation into cell order within the fluid block and within the wall block (for re-sorting).
-  std::vector<std::uint32_t> cellOrder() const {
-    std::vector<std::uint32_t> order(fluid_sorted_);
-    order.insert(order.end(), wall_sorted_.begin(), wall_sorted_.end());
+  /// The permutation that re-sorts particles (numerics.reorder_interval): fluid block, then wall
+  /// block, each in the cell order of a grid of cells one kernel support wide over the particles'
+  /// bounding box, stable within a cell. It does not depend on the search's own cell size, so
+  /// neither do particle indices nor (with the canonical lists) any result.
+  std::vector<std::uint32_t> reorderPermutation(const ParticleSet<D>& ps) const {
+    CellGrid<D> g(grid_.support());
+    for (int a = 0; a < D; ++a)
+      if (grid_.periodic(a)) g.setPeriodic(a, grid_.periodLow(a), grid_.periodLow(a) + grid_.periodLength(a));
+    const long n = static_cast<long>(ps.size()), nf = static_cast<long>(ps.fluidCount());
+    Vec lo = Vec::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (long i = 0; i < n; ++i) {
+      lo = lo.cwiseMin(ps.x[i]);
+      hi = hi.cwiseMax(ps.x[i]);
+    }
+    if (n == 0) lo = hi = Vec::Zero();
+    g.fit(lo, hi);
+    std::vector<std::uint32_t> cell(n), order;
+    order.reserve(n);
+    for (long i = 0; i < n; ++i) cell[i] = static_cast<std::uint32_t>(g.cellOf(ps.x[i]));
+    for (auto [first, last] : {std::pair<long, long>{0, nf}, std::pair<long, long>{nf, n}}) {
+      std::vector<std::uint32_t> start, sorted;
+      countingSort(cell, g.cellCount(), first, last, start, sorted);
+      order.insert(order.end(), sorted.begin(), sorted.end());
+    }
     return order;
   }
 
@@ -126,26 +156,38 @@ class NeighbourSearch {
   }
 
  private:
-  /// Offsets (0, o1[, o2]) of the rows of neighbour cells along axis 0.
+  /// Offsets (0, o1[, o2]) of the rows of neighbour cells along axis 0, |o| <= reach.
   template <class F>
-  static void forEachRow(F&& f) {
+  static void forEachRow(int reach, F&& f) {
     std::array<int, D> off{};
     if constexpr (D == 2) {
-      for (off[1] = -1; off[1] <= 1; ++off[1]) f(off);
+      for (off[1] = -reach; off[1] <= reach; ++off[1]) f(off);
     } else {
-      for (off[2] = -1; off[2] <= 1; ++off[2])
-        for (off[1] = -1; off[1] <= 1; ++off[1]) f(off);
+      for (off[2] = -reach; off[2] <= reach; ++off[2])
+        for (off[1] = -reach; off[1] <= reach; ++off[1]) f(off);
     }
   }
-  void countingSort(long first, long last, std::vector<std::uint32_t>& start,
-                    std::vector<std::uint32_t>& sorted) const {
-    const long nc = grid_.cellCount();
+  /// Ascending order; the lists come out (nearly) sorted, so this is close to one pass.
+  static void insertionSort(std::uint32_t* a, int n) {
+    for (int k = 1; k < n; ++k) {
+      const std::uint32_t v = a[k];
+      int m = k - 1;
+      if (a[m] <= v) continue;
+      while (m >= 0 && a[m] > v) {
+        a[m + 1] = a[m];
+        --m;
+      }
+      a[m + 1] = v;
+    }
+  }
+  static void countingSort(const std::vector<std::uint32_t>& cell, long nc, long first, long last,
+                           std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& sorted) {
     start.assign(nc + 1, 0);
-    for (long i = first; i < last; ++i) ++start[cell_[i] + 1];
+    for (long i = first; i < last; ++i) ++start[cell[i] + 1];
     for (long c = 0; c < nc; ++c) start[c + 1] += start[c];
     sorted.resize(last - first);
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (long i = first; i < last; ++i) sorted[fill[cell_[i]]++] = static_cast<std::uint32_t>(i);
+    for (long i = first; i < last; ++i) sorted[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   CellGrid<D> grid_;

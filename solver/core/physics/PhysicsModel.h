@@ -2,16 +2,18 @@
 // The extension point of the physics core (docs/architecture.md, "Physics core: extending it").
 // A physics family (heat, phase change, surface tension) is a small type deriving from
 // PhysicsModel<D, K>, chosen by name from the case in ModelFactory, and called by the stepper at
-// fixed points of each step. Calls are virtual once per step; each model runs its own OpenMP pair
-// loop over ctx.neighbours with the kernel inlined (K is a compile-time type), so a model the case
-// does not select costs nothing.
+// fixed points of each step. Calls are virtual once per step; each model runs its interactions
+// through the PairLoop (physics/PairLoop.h) over ctx.search with the kernel inlined (K is a
+// compile-time type), so a model the case does not select costs nothing.
 #include <limits>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "case/Case.h"
 #include "neighbour/NeighbourSearch.h"
 #include "output/Frame.h"
+#include "physics/PairLoop.h"
 #include "particles/ParticleSet.h"
 #include "physics/TaitEos.h"
 
@@ -28,6 +30,7 @@ struct ModelContext {
   double time = 0.0;                  ///< physical time of the current positions
   double dt = 0.0;                    ///< the step being taken (0 during initialisation)
   long step = 0;
+  const std::vector<MatD<D>>* stress = nullptr;  ///< Eq. 3 tau of the fluid particles this step (null: not computed)
 };
 
 /// A time-step limit proposed by a model ("thermal", "capillary", ...).
@@ -48,11 +51,16 @@ class PhysicsModel {
   virtual void initialise(Context&) {}
   /// Whether pair lists must contain wall-wall pairs (conduction inside a conducting substrate).
   virtual bool needsWallWallPairs() const { return false; }
+  /// After the drift, before the neighbour search (particle shifting: move particles.x).
+  virtual void afterDrift(Context&) {}
   /// After density and pressure are known, before walls and forces (phase from energy, viscosity
   /// ramp into particles.mu, freezing through particles.frozen).
   virtual void beforeForces(Context&) {}
-  /// After the core forces: add accelerations into particles.a and compute own rates (du/dt).
+  /// After the core forces: add accelerations into particles.a.
   virtual void addForces(Context&) {}
+  /// After every model's addForces: rates that need the complete acceleration (the energy
+  /// equation's work terms).
+  virtual void afterForces(Context&) {}
   /// Advance own state by `dt_part` with the current rates; called twice per step (kick-drift-kick):
   /// before the drift with the old rates and after addForces with the new ones, dt_part = dt/2.
   virtual void kick(Context&, double /*dt_part*/) {}

@@ -1,14 +1,16 @@
 #pragma once
 // The weakly compressible SPH solver for one dimension D and kernel K (compile-time parameters,
 // one code path). Kick-drift-kick (velocity Verlet) time integration, adaptive or fixed dt.
-// Step: kick(dt/2) -> drift -> neighbours -> density (continuity: ContinuityDensity.h) -> EOS ->
-// models.beforeForces -> walls -> viscous stress -> momentum -> models.addForces -> kick(dt/2).
+// Step (each stage a model: physics/hydro/Hydrodynamics.h, physics/PhysicsModel.h):
+//   kick(dt/2) -> density.beforeDrift -> drift -> models.afterDrift -> neighbours -> density and EOS
+//   -> models.beforeForces -> walls, Eq. 3 stress, momentum -> models.addForces -> models.afterForces
+//   -> kick(dt/2) -> density.afterStep.
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "neighbour/NeighbourSearch.h"
-#include "physics/HydroSettings.h"
+#include "physics/hydro/Hydrodynamics.h"
 #include "physics/PhysicsModel.h"
 #include "physics/TaitEos.h"
 #include "scene/SceneBuilder.h"
@@ -58,28 +60,24 @@ class SphSolver final : public Simulation {
  private:
   void setUp(Scene<D> scene);
   void initialiseThermalFields(const std::vector<double>& temperature);
-  /// Forces at the current positions; continuity_half_dt > 0 first completes the continuity
-  /// density of a step (ContinuityDensity.h) with that half step.
-  void evaluate(double continuity_half_dt = 0.0);
+  /// Forces at the current positions; half_dt > 0 first completes the density update of a step
+  /// begun before the drift (DensityFormulation::afterSearch).
+  void evaluate(double half_dt = 0.0);
   void updateContinuityRates();
-  void applyCavitationFloor();
   void kick(double dt_half);
-  Context context(double dt);
+  Context context(double dt) const;
 
   Case case_;
   K kernel_;
-  HydroSettings<D> hs_;
   TaitEos eos_;
   ParticleSet<D> ps_;
   NeighbourSearch<D> search_;
   TimeStepControl control_;
+  std::unique_ptr<Hydrodynamics<D, K>> hydro_;
   std::vector<std::unique_ptr<Model>> models_;
-  std::vector<MatD<D>> tau_;
-  std::vector<double> drho_acc_, drho_diff_;  ///< continuity: R(x_n, a_n) and delta-SPH at step n
-  double rho_cavitation_ = 0.0;  ///< continuity: density floor from numerics.cavitation_pressure (0: none)
-  std::vector<double> pr2_;  ///< p/rho^2 per particle (momentum scratch)
   SubstrateSlab<D> slab_;  ///< the substrate no fluid particle may pass (StabilityGuard)
   bool moving_walls_ = false;
+  Vec gravity_ = Vec::Zero();  ///< internal axes
   double time_ = 0.0, last_dt_ = 0.0;
   long steps_ = 0;
   double pair_evaluations_ = 0.0;

@@ -5,13 +5,8 @@
 #include <limits>
 
 #include "common/Error.h"
-#include "physics/ContinuityDensity.h"
-#include "physics/DensitySummation.h"
 #include "physics/ModelFactory.h"
-#include "physics/MomentumEquation.h"
-#include "physics/SubstrateRepulsion.h"
-#include "physics/ViscousStress.h"
-#include "physics/WallExtrapolation.h"
+#include "physics/PairLoop.h"
 #include "sim/SphSolver.h"
 
 namespace splat {
@@ -30,6 +25,7 @@ template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c)
     : case_(c), kernel_(c.smoothingLength()), eos_(c.material.density, 1.0, 7.0, 0.0),
       search_(kernel_.support()), control_(c.time) {
+  search_.grid().setCellsPerSupport(c.numerics.cells_per_support);
   const K& k = kernel_;
   setUp(buildScene<D>(c, [k](double r) { return k.W(r); }, kernel_.support()));
 }
@@ -38,6 +34,7 @@ template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c, Scene<D> scene, const std::function<void(CellGrid<D>&)>& configure)
     : case_(c), kernel_(c.smoothingLength()), eos_(c.material.density, 1.0, 7.0, 0.0),
       search_(kernel_.support()), control_(c.time) {
+  search_.grid().setCellsPerSupport(c.numerics.cells_per_support);
   if (configure) configure(search_.grid());
   setUp(std::move(scene));
 }
@@ -56,15 +53,7 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
   }
   const double c0 = resolveSoundSpeed(c, scene.max_speed, zhi - zlo + c.numerics.spacing);
   eos_ = TaitEos(c.material.density, c0, c.numerics.eos_gamma, c.numerics.background_pressure);
-  hs_.density = c.numerics.density;
-  hs_.viscosity = c.numerics.viscosity;
-  hs_.no_slip = c.substrate.condition == WallCondition::NoSlip;
-  hs_.delta = c.numerics.density == DensityModel::Continuity ? c.numerics.density_diffusion : 0.0;
-  hs_.av_alpha = c.numerics.artificial_viscosity_alpha;
-  hs_.av_beta = c.numerics.artificial_viscosity_beta;
-  hs_.artificial_stress = c.numerics.artificial_stress;
-  hs_.dx = c.numerics.spacing;
-  hs_.gravity = toInternal<D>(c.physics.gravity);
+  gravity_ = toInternal<D>(c.physics.gravity);
   for (std::size_t w = ps_.fluidCount(); w < ps_.size(); ++w)
     if (ps_.vwall[w].squaredNorm() > 0) moving_walls_ = true;
   if (c.substrate.enabled) {
@@ -77,9 +66,8 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
     slab_.half_extent[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
     if constexpr (D == 3) slab_.half_extent[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
   }
-  // Tension limit p >= -p_cav (cavitation): continuity density is floored at the EOS inverse of -p_cav.
-  if (c.numerics.cavitation_pressure > 0.0) rho_cavitation_ = eos_.density(-c.numerics.cavitation_pressure);
-  if (hs_.density == DensityModel::Continuity) applyCavitationFloor();
+  hydro_ = std::make_unique<Hydrodynamics<D, K>>(c, eos_, kernel_, gravity_, slab_);
+  hydro_->initialise(ps_, eos_);
   for (std::size_t i = 0; i < ps_.fluidCount(); ++i) ps_.p[i] = eos_.pressure(ps_.rho[i]);
   initialiseThermalFields(scene.temperature);
   models_ = makeModels<D, K>(c);
@@ -94,16 +82,7 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
 
 template <int D, class K>
 void SphSolver<D, K>::updateContinuityRates() {
-  if (hs_.density != DensityModel::Continuity) return;
-  continuityRates(ps_, search_, kernel_, eos_, hs_, drho_acc_, drho_diff_);
-}
-
-template <int D, class K>
-void SphSolver<D, K>::applyCavitationFloor() {
-  if (rho_cavitation_ <= 0.0) return;
-  const long nf = static_cast<long>(ps_.fluidCount());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < nf; ++i) ps_.rho[i] = std::max(ps_.rho[i], rho_cavitation_);
+  hydro_->afterStep(ps_, PairLoop<D>(ps_, search_), kernel_, eos_);
 }
 
 template <int D, class K>
@@ -135,38 +114,24 @@ void SphSolver<D, K>::initialiseThermalFields(const std::vector<double>& tempera
 }
 
 template <int D, class K>
-typename SphSolver<D, K>::Context SphSolver<D, K>::context(double dt) {
-  return Context{ps_, search_, kernel_, eos_, case_, time_, dt, steps_};
+typename SphSolver<D, K>::Context SphSolver<D, K>::context(double dt) const {
+  // Models get the particles to change; the const stages (dtLimit, finished, diagnostics) do not.
+  return Context{const_cast<ParticleSet<D>&>(ps_), search_, kernel_, eos_, case_, time_, dt, steps_, hydro_->stress()};
 }
 
 template <int D, class K>
-void SphSolver<D, K>::evaluate(double continuity_half_dt) {
+void SphSolver<D, K>::evaluate(double half_dt) {
   // Blow-up checks before the search (an escaped particle would make the cell grid absurd).
   StabilityGuard::checkKinematics(ps_, eos_.soundSpeed(), slab_, steps_);
   search_.update(ps_);
-  const long nf = static_cast<long>(ps_.fluidCount());
-  const bool summation = hs_.density == DensityModel::Summation;
-  if (summation) summationDensity(ps_, search_, kernel_);
-  if (!summation && continuity_half_dt > 0.0) {
-    completeContinuityDensity(ps_, search_, kernel_, continuity_half_dt);
-    applyCavitationFloor();
-  }
-  // Free-surface clamp (summation only): within a support of a free surface Eq. 1 misses the empty
-  // side and gives rho < rho0 with no compression; the Tait EOS would turn that geometric deficit
-  // into a tension of up to -B = -rho0 c0^2/7 that makes a drop at rest explode (measured: a 2D drop
-  // at c0 = 20 m/s flew apart at 4 m/s) and pulls it into walls. The EOS sees max(rho, rho0).
-  const double rho0 = eos_.rho0();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < nf; ++i) ps_.p[i] = eos_.pressure(summation ? std::max(ps_.rho[i], rho0) : ps_.rho[i]);
-  // (With continuity the cavitation floor on rho already gives p >= -p_cav; with summation the clamp
-  // above gives p >= p_b, so numerics.cavitation_pressure changes nothing there.)
+  const PairLoop<D> loop(ps_, search_);
+  hydro_->densityAndPressure(ps_, loop, kernel_, eos_, half_dt);
   Context ctx = context(last_dt_);
   for (auto& m : models_) m->beforeForces(ctx);
-  extrapolateToWalls(ps_, search_, kernel_, eos_, hs_);
-  if (hs_.viscosity == ViscosityModel::NewtonianStress) viscousStress(ps_, search_, kernel_, tau_);
-  momentumEquation(ps_, search_, kernel_, eos_, hs_, tau_, pr2_);
-  substrateRepulsion(ps_, slab_, hs_.dx, eos_.soundSpeed());
+  hydro_->forces(ps_, loop, kernel_, eos_);
   for (auto& m : models_) m->addForces(ctx);
+  for (auto& m : models_) m->afterForces(ctx);
+  const long nf = static_cast<long>(ps_.fluidCount());
   pair_evaluations_ += search_.pairCount(0, nf);
   // Maxima for the next dt and a blow-up check.
   double vmax2 = 0.0, amax2 = 0.0, mumax = 0.0;
@@ -178,7 +143,7 @@ void SphSolver<D, K>::evaluate(double continuity_half_dt) {
   }
   max_speed_ = std::sqrt(vmax2);
   max_accel_ = std::sqrt(amax2);
-  max_nu_ = hs_.viscosity == ViscosityModel::None ? 0.0 : mumax / eos_.rho0();
+  max_nu_ = case_.numerics.viscosity == ViscosityModel::None ? 0.0 : mumax / eos_.rho0();
   StabilityGuard::checkFields(ps_, steps_);
 }
 
@@ -191,7 +156,7 @@ std::pair<double, std::string> SphSolver<D, K>::nextDt() const {
   in.max_acceleration = max_accel_;
   in.max_kinematic_viscosity = max_nu_;
   auto limits = control_.coreLimits(in);
-  Context ctx{const_cast<ParticleSet<D>&>(ps_), search_, kernel_, eos_, case_, time_, 0.0, steps_};
+  const Context ctx = context(0.0);
   for (const auto& m : models_)
     if (m->hydrodynamicsStopped(ctx)) limits.clear();  // nothing moves: only model limits remain
   for (const auto& m : models_) {
@@ -218,28 +183,12 @@ void SphSolver<D, K>::step() {
   const long nf = static_cast<long>(ps_.fluidCount());
   const long n = static_cast<long>(ps_.size());
   const int interval = case_.numerics.reorder_interval;
-  const bool continuity = hs_.density == DensityModel::Continuity;
-  if (interval > 0 && steps_ > 0 && steps_ % interval == 0) {
-    const auto& order = search_.cellOrder();
-    ps_.permute(order);
-    if (continuity)
-      for (auto* a : {&drho_acc_, &drho_diff_}) {
-        std::vector<double> out(a->size());
-        for (std::size_t k = 0; k < out.size(); ++k) out[k] = (*a)[order[k]];  // fluid first in the order
-        a->swap(out);
-      }
-  }
+  if (interval > 0 && steps_ > 0 && steps_ % interval == 0) ps_.permute(search_.reorderPermutation(ps_));
 
   Context ctx = context(dt);
   kick(0.5 * dt);
   for (auto& m : models_) m->kick(ctx, 0.5 * dt);
-  // Continuity (ContinuityDensity.h): first half of the trapezoid at x_n with v_{n+1/2}
-  // (= drho_n - Delta_n + dt/2 R(x_n, a_n)) and the whole delta-SPH step; completed in evaluate().
-  if (continuity) {
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i)
-      ps_.rho[i] += 0.5 * dt * (ps_.drho[i] + drho_diff_[i] + 0.5 * dt * drho_acc_[i]);
-  }
+  hydro_->beforeDrift(ps_, dt);
   // Drift.
   const auto& grid = search_.grid();
 #pragma omp parallel for schedule(static)
@@ -256,17 +205,19 @@ void SphSolver<D, K>::step() {
   time_ += dt;
   last_dt_ = dt;
   ++steps_;
-  evaluate(continuity ? 0.5 * dt : 0.0);
+  Context moved = context(dt);
+  for (auto& m : models_) m->afterDrift(moved);
+  evaluate(0.5 * dt);
   kick(0.5 * dt);
   Context ctx2 = context(dt);
   for (auto& m : models_) m->kick(ctx2, 0.5 * dt);
-  updateContinuityRates();  // at x_{n+1}, v_{n+1}, a_{n+1} for the next step
+  updateContinuityRates();  // density.afterStep at x_{n+1}, v_{n+1}, a_{n+1}, for the next step
   control_.record(dt, governing);
 }
 
 template <int D, class K>
 bool SphSolver<D, K>::finished() const {
-  Context ctx{const_cast<ParticleSet<D>&>(ps_), search_, kernel_, eos_, case_, time_, last_dt_, steps_};
+  const Context ctx = context(last_dt_);
   for (const auto& m : models_)
     if (m->finished(ctx)) return true;
   return false;

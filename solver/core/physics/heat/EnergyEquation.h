@@ -25,7 +25,7 @@
 #include "physics/PhysicsModel.h"
 #include "physics/heat/HeatPairs.h"
 #include "physics/heat/ThermalFields.h"
-#include "physics/ViscousStress.h"
+#include "physics/hydro/NoSlipWallTraction.h"
 #include "physics/phase/EnthalpyRule.h"
 
 namespace splat {
@@ -70,9 +70,9 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     substrate_heat_ = 0.0;
   }
 
-  void addForces(Context& ctx) override {
-    auto& ps = ctx.particles;
-    if (viscous_heating_) viscousStress(ps, ctx.search, ctx.kernel, tau_);
+  /// After every force: the work terms see the complete acceleration, and the Eq. 3 stress is the
+  /// one the momentum equation used (ctx.stress).
+  void afterForces(Context& ctx) override {
     if (heat_ == HeatModel::ArtificialHeat) artificialHeatQ(ctx);
     rates(ctx);
   }
@@ -158,25 +158,18 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   /// |div v| -> q_i of Eq. 7 for every fluid particle (walls mirror the fluid particle they face).
   void artificialHeatQ(const Context& ctx) {
     const auto& ps = ctx.particles;
-    const long nf = static_cast<long>(ps.fluidCount());
+    const PairLoop<D> loop(ps, ctx.search);
     q_.assign(ps.size(), 0.0);
     const double h = ctx.kernel.h(), c0 = ctx.eos.soundSpeed();
-    const auto& grid = ctx.search.grid();
-    double qmax = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : qmax)
-    for (long i = 0; i < nf; ++i) {
+    loop.forEachFluid([&](std::size_t i) {
       double div = 0.0;
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k) {
-        const std::uint32_t j = nb[k];
-        const Vec d = grid.separation(ps.x[i], ps.x[j]);
-        const Vec vij = ps.v[i] - (j >= nf ? ps.vwall[j] : ps.v[j]);
-        div -= ps.m[j] / ps.rho[j] * ctx.kernel.gradFactor(d.norm()) * vij.dot(d);
-      }
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        const Vec vij = ps.v[i] - (p.wall ? ps.vwall[p.j] : ps.v[p.j]);
+        div -= ps.m[p.j] / ps.rho[p.j] * ctx.kernel.gradFactor(p.r) * vij.dot(p.d);
+      });
       q_[i] = splat::artificialHeatQ(ah_alpha_, ah_beta_, h, ps.rho[i], c0, div);
-      qmax = std::max(qmax, q_[i]);
-    }
-    qmax_ = qmax;
+    });
+    qmax_ = loop.maxOverFluid([&](std::size_t i) { return q_[i]; });
   }
 
   /// du/dt of every fluid particle (and conducting wall particle), and the heat rate into isothermal walls.
@@ -189,8 +182,10 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     auto& qw = ps.fields.values(f_.wall_heat);
     const long nf = static_cast<long>(ps.fluidCount());
     const long n = static_cast<long>(ps.size());
-    const auto& grid = ctx.search.grid();
+    const PairLoop<D> loop(ps, ctx.search);
     const auto& kernel = ctx.kernel;
+    static const std::vector<MatD<D>> no_stress;
+    const std::vector<MatD<D>>& tau = ctx.stress ? *ctx.stress : no_stress;
     const double eta2 = 0.01 * kernel.h() * kernel.h();
     const bool artificial = heat_ == HeatModel::ArtificialHeat;
     const bool conduction = heat_ == HeatModel::Conduction;
@@ -203,9 +198,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     const double half = 0.5 * ctx.dt;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nf; ++i) vend_[i] = ps.frozen[i] ? Vec(Vec::Zero()) : Vec(ps.v[i] + half * ps.a[i]);
-#pragma omp parallel for schedule(dynamic, 64)
-    for (long i = 0; i < last; ++i) {
-      const bool iwall = i >= nf;
+    loop.forEach(0, last, [&](std::size_t i) {
+      const bool iwall = loop.isWall(i);
       const Vec xi = ps.x[i];
       // Thermal properties of i: fluid (rule, k(f)) or conducting substrate.
       const double rhoi = iwall ? sub_.density : ps.rho[i];
@@ -214,14 +208,11 @@ class EnergyEquation final : public PhysicsModel<D, K> {
       const double Ti = T[i];
       const double Pi = iwall ? 0.0 : ps.p[i] / (rhoi * rhoi);
       double rate = 0.0, to_wall = 0.0;
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      const int cnt = ctx.search.count(i);
-      for (int k = 0; k < cnt; ++k) {
-        const std::uint32_t j = nb[k];
-        const bool jwall = static_cast<long>(j) >= nf;
-        const Vec d = grid.separation(xi, ps.x[j]);
-        const double r2 = d.squaredNorm();
-        const double r = std::sqrt(r2);
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        const std::uint32_t j = p.j;
+        const bool jwall = p.wall;
+        const Vec& d = p.d;
+        const double r2 = p.r2, r = p.r;
         const double F = kernel.gradFactor(r);
         // Heat term.
         const bool interface = iwall != jwall;
@@ -263,7 +254,7 @@ class EnergyEquation final : public PhysicsModel<D, K> {
         const double heat = heatPairFactor(mj, rhoi, rhoj, C, F, r2, eta2) * (Ti - T[j]);
         rate += heat;
         if (jwall && !iwall && !conducting_) to_wall -= heat;
-        if (iwall) continue;
+        if (iwall) return;
         // Mechanical work (fluid i only): PdV and viscous heating, Eq. 12.
         const Vec gradW = F * d;
         const double share = jwall ? 1.0 : 0.5;
@@ -271,18 +262,18 @@ class EnergyEquation final : public PhysicsModel<D, K> {
         const double rj = ps.rho[j];
         rate += share * ps.m[j] * (Pi + ps.p[j] / (rj * rj)) * vij.dot(gradW);
         if (viscous_heating_ && jwall) {
-          // The wall's no-slip traction (MomentumEquation.h): its work on the fluid,
+          // The wall's no-slip traction (hydro/NoSlipWallTraction.h): its work on the fluid,
           // -a_w . (v_i - v_wall), all goes to i.
           if (no_slip_)
             rate -= noSlipWallAcceleration(ps.m[j], ps.mu[i], F, r2, eta2, rhoi, rj, Vec(ps.v[i] - ps.v[j])).dot(vij);
         } else if (viscous_heating_) {
-          const MatD<D> S = tau_[i] / (rhoi * rhoi) + tau_[j] / (rj * rj);
+          const MatD<D> S = tau[i] / (rhoi * rhoi) + tau[j] / (rj * rj);
           rate -= share * ps.m[j] * vij.dot(S * gradW);
         }
-      }
+      });
       du[i] = rate;
       if (!iwall) qw[i] = to_wall;
-    }
+    });
   }
 
   Material mat_;
@@ -296,7 +287,6 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   bool substrate_plane_;  ///< every wall particle is substrate below z = 0 (interface-aware pairs)
   double rho0_ = 1.0;
   ThermalFields f_;
-  std::vector<MatD<D>> tau_;
   std::vector<Vec> vend_;  ///< fluid velocities at the end of the step (work terms)
   std::vector<double> q_;
   double qmax_ = 0.0;

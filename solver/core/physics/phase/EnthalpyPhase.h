@@ -126,29 +126,25 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     auto& ps = ctx.particles;
     auto& ej = ps.fields.values(ejected_);
     const std::size_t nf = ps.fluidCount();
+    const PairLoop<D> loop(ps, ctx.search);
     std::vector<std::uint8_t> reached(nf, 0);
     std::vector<std::size_t> queue;
     for (std::size_t i = 0; i < nf; ++i) {
       if (ej[i] != 0.0) continue;
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k)
-        if (nb[k] >= nf) {
-          reached[i] = 1;
-          queue.push_back(i);
-          break;
-        }
+      bool touches = false;
+      loop.forEachNeighbourIndex(i, [&](std::uint32_t j) { touches = touches || loop.isWall(j); });
+      if (touches) {
+        reached[i] = 1;
+        queue.push_back(i);
+      }
     }
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const std::size_t i = queue[q];
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k) {
-        const std::uint32_t j = nb[k];
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      loop.forEachNeighbourIndex(queue[q], [&](std::uint32_t j) {
         if (j < nf && !reached[j] && ej[j] == 0.0) {
           reached[j] = 1;
           queue.push_back(j);
         }
-      }
-    }
+      });
     for (std::size_t i = 0; i < nf; ++i)
       if (!reached[i]) ej[i] = 1.0;
   }

@@ -75,8 +75,8 @@ class ContinuumSurfaceForce final : public PhysicsModel<D, K> {
 
   void addForces(Context& ctx) override {
     auto& ps = ctx.particles;
-    const long nf = static_cast<long>(ps.fluidCount());
-    const auto& grid = ctx.search.grid();
+    const PairLoop<D> loop(ps, ctx.search);
+    const long nf = loop.fluidCount();
     const double inv_rho0 = 1.0 / rho0_;
     g_.resize(nf);
     n_.resize(nf);
@@ -84,58 +84,47 @@ class ContinuumSurfaceForce final : public PhysicsModel<D, K> {
     wk_.assign(nf, 0.0);
     kappa_.assign(nf, 0.0);
     // 1. Colour gradient g_i, outward unit normal and surface-row weight.
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
+    loop.forEachFluid([&](std::size_t i) {
       Vec g = Vec::Zero();
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k) {
-        const std::uint32_t j = nb[k];
-        const Vec d = grid.separation(ps.x[i], ps.x[j]);
-        const double Vj = ps.m[j] * inv_rho0 * (static_cast<long>(j) >= nf ? adhesion_ : 1.0);
-        g += (Vj * ctx.kernel.gradFactor(d.norm())) * d;
-      }
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        const double Vj = ps.m[p.j] * inv_rho0 * (p.wall ? adhesion_ : 1.0);
+        g += (Vj * ctx.kernel.gradFactor(p.r)) * p.d;
+      });
       g_[i] = g;
       const double gn = g.norm();
       w_[i] = std::clamp((gn / g_flat_ - kWeightFrom) / (kWeightTo - kWeightFrom), 0.0, 1.0);
       n_[i] = w_[i] > 0.0 ? Vec(-g / gn) : Vec::Zero();
-    }
+    });
     // 2. Curvature of the surface row (renormalised tangential divergence of n_hat).
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
-      if (w_[i] == 0.0) continue;
+    loop.forEachFluid([&](std::size_t i) {
+      if (w_[i] == 0.0) return;
       double num = 0.0, den = 0.0;
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k) {
-        const std::uint32_t j = nb[k];
-        if (static_cast<long>(j) >= nf || w_[j] == 0.0) continue;
-        const Vec d = grid.separation(ps.x[i], ps.x[j]);  // x_ij; grad_i W = F x_ij
-        const double wVF = w_[j] * ps.m[j] * inv_rho0 * ctx.kernel.gradFactor(d.norm());
-        const double dn = n_[i].dot(d);
-        num += wVF * (n_[j] - n_[i]).dot(d);
-        den -= wVF * (d.squaredNorm() - dn * dn);  // [P x_ji].[P F x_ij] = -F |P x_ij|^2
-      }
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        if (p.wall || w_[p.j] == 0.0) return;
+        const double wVF = w_[p.j] * ps.m[p.j] * inv_rho0 * ctx.kernel.gradFactor(p.r);  // grad_i W = F x_ij
+        const double dn = n_[i].dot(p.d);
+        num += wVF * (n_[p.j] - n_[i]).dot(p.d);
+        den -= wVF * (p.r2 - dn * dn);  // [P x_ji].[P F x_ij] = -F |P x_ij|^2
+      });
       if (den > kMinDenominator * den_flat_) {  // else too few surface neighbours: no curvature of its own
         kappa_[i] = (D - 1) * num / den;
         wk_[i] = w_[i];
       }
-    }
+    });
     // 3. Weighted average of kappa over the surface row within a support, and the force.
     const double w0 = ctx.kernel.W(0.0);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
+    loop.forEachFluid([&](std::size_t i) {
       double sk = wk_[i] * ps.m[i] * w0 * kappa_[i], sw = wk_[i] * ps.m[i] * w0;
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k) {
-        const std::uint32_t j = nb[k];
-        if (static_cast<long>(j) >= nf || wk_[j] == 0.0) continue;
-        const double wW = wk_[j] * ps.m[j] * ctx.kernel.W(grid.separation(ps.x[i], ps.x[j]).norm());
-        sk += wW * kappa_[j];
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        if (p.wall || wk_[p.j] == 0.0) return;
+        const double wW = wk_[p.j] * ps.m[p.j] * ctx.kernel.W(p.r);
+        sk += wW * kappa_[p.j];
         sw += wW;
-      }
-      if (sw == 0.0) continue;
+      });
+      if (sw == 0.0) return;
       const double k_row = sk / sw, k_surface = k_row / (1.0 + k_row * offset_ / (D - 1));
       ps.a[i] += (2.0 * sigma_ * k_surface * inv_rho0) * g_[i];
-    }
+    });
   }
 
   DtLimit dtLimit(const Context& ctx) const override {

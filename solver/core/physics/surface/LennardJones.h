@@ -33,39 +33,30 @@ class LennardJones final : public PhysicsModel<D, K> {
 
   void addForces(Context& ctx) override {
     auto& ps = ctx.particles;
-    const long nf = static_cast<long>(ps.fluidCount());
-    const auto& grid = ctx.search.grid();
+    const PairLoop<D> loop(ps, ctx.search);
     const double eps = st_.strength, rc2 = cutoff_ * cutoff_;
-    phi_.assign(nf, 0.0);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
+    phi_.assign(ps.fluidCount(), 0.0);
+    // The potential field phi_i (Eq. 4), then the symmetric force (Eq. 5 form).
+    loop.forEachFluid([&](std::size_t i) {
       double phi = 0.0;
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k) {
-        const std::uint32_t j = nb[k];
-        const double r2 = grid.separation(ps.x[i], ps.x[j]).squaredNorm();
-        if (r2 >= rc2) continue;
-        const double e = ljPotential(std::sqrt(r2), sigma_r_, eps);
-        phi += static_cast<long>(j) >= nf ? adhesion_ * e : e;
-      }
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        if (p.r2 >= rc2) return;
+        const double e = ljPotential(p.r, sigma_r_, eps);
+        phi += p.wall ? adhesion_ * e : e;
+      });
       phi_[i] = phi;
-    }
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
+    });
+    loop.forEachFluid([&](std::size_t i) {
       const double Vphi_i = ps.m[i] / ps.rho[i] * phi_[i];
       Vec f = Vec::Zero();
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      for (int k = 0; k < ctx.search.count(i); ++k) {
-        const std::uint32_t j = nb[k];
-        const Vec d = grid.separation(ps.x[i], ps.x[j]);
-        const Vec gradW = ctx.kernel.gradFactor(d.norm()) * d;
-        const bool wall = static_cast<long>(j) >= nf;
-        const double Vj = ps.m[j] / ps.rho[j];
-        const double w = wall ? adhesion_ * (Vphi_i + Vj * phi_[i]) : Vphi_i + Vj * phi_[j];
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        const Vec gradW = ctx.kernel.gradFactor(p.r) * p.d;
+        const double Vj = ps.m[p.j] / ps.rho[p.j];
+        const double w = p.wall ? adhesion_ * (Vphi_i + Vj * phi_[i]) : Vphi_i + Vj * phi_[p.j];
         f -= w * gradW;
-      }
+      });
       ps.a[i] += f / ps.m[i];
-    }
+    });
   }
 
   DtLimit dtLimit(const Context& ctx) const override {

@@ -32,25 +32,17 @@ class PairwiseCosine final : public PhysicsModel<D, K> {
 
   void addForces(Context& ctx) override {
     auto& ps = ctx.particles;
-    const long nf = static_cast<long>(ps.fluidCount());
-    const auto& grid = ctx.search.grid();
+    const PairLoop<D> loop(ps, ctx.search);
     const double s = st_.strength, R = range_, R2 = R * R;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
+    loop.forEachFluid([&](std::size_t i) {
       Vec f = Vec::Zero();
-      const std::uint32_t* nb = ctx.search.neighbours(i);
-      const int cnt = ctx.search.count(i);
-      for (int k = 0; k < cnt; ++k) {
-        const std::uint32_t j = nb[k];
-        const Vec d = grid.separation(ps.x[i], ps.x[j]);
-        const double r2 = d.squaredNorm();
-        if (r2 >= R2) continue;
-        const double r = std::sqrt(r2);
-        const double sij = static_cast<long>(j) >= nf ? adhesion_ * s : s;
-        f += (sij * cosinePairForce(r, R) / r) * d;
-      }
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        if (p.r2 >= R2) return;
+        const double sij = p.wall ? adhesion_ * s : s;
+        f += (sij * cosinePairForce(p.r, R) / p.r) * p.d;
+      });
       ps.a[i] += f / ps.m[i];
-    }
+    });
   }
 
   DtLimit dtLimit(const Context& ctx) const override {
