@@ -13,6 +13,7 @@
 //
 // Bodies write only to particle i (gather form), so the result does not depend on the schedule
 // or the thread count. A GPU or distributed back end replaces this class, not the bodies.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -21,6 +22,30 @@
 #include "particles/ParticleSet.h"
 
 namespace splat {
+
+/// body(i) for i in [first, last), shared out over the threads in equal blocks: the per-particle
+/// loops of the core (kicks, drift, EOS, reductions). PairLoop adds the neighbour walk.
+template <class Body>
+void forEachParticle(long first, long last, Body&& body) {
+#pragma omp parallel for schedule(static)
+  for (long i = first; i < last; ++i) body(static_cast<std::size_t>(i));
+}
+/// The largest f(i) over [first, last) (or `init` if none is larger).
+template <class F>
+double maxOverParticles(long first, long last, F&& f, double init = 0.0) {
+  double m = init;
+#pragma omp parallel for schedule(static) reduction(max : m)
+  for (long i = first; i < last; ++i) m = std::max(m, f(static_cast<std::size_t>(i)));
+  return m;
+}
+/// The sum of f(i) over [first, last).
+template <class F>
+double sumOverParticles(long first, long last, F&& f) {
+  double s = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : s)
+  for (long i = first; i < last; ++i) s += f(static_cast<std::size_t>(i));
+  return s;
+}
 
 /// One neighbour j of particle i, with what nearly every interaction needs, computed once.
 template <int D>
@@ -60,17 +85,13 @@ class PairLoop {
 #pragma omp parallel for schedule(dynamic, 64)
       for (long i = first; i < last; ++i) body(static_cast<std::size_t>(i));
     } else {
-#pragma omp parallel for schedule(static)
-      for (long i = first; i < last; ++i) body(static_cast<std::size_t>(i));
+      forEachParticle(first, last, body);
     }
   }
   /// The largest value of f(i) over the fluid particles (0 if none is larger).
   template <class F>
   double maxOverFluid(F&& f) const {
-    double m = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : m)
-    for (long i = 0; i < nf_; ++i) m = std::max(m, f(static_cast<std::size_t>(i)));
-    return m;
+    return maxOverParticles(0, nf_, f);
   }
 
   /// body(pair) for every neighbour of i, in ascending index (fluid neighbours first).

@@ -134,15 +134,9 @@ void SphSolver<D, K>::evaluate(double half_dt) {
   const long nf = static_cast<long>(ps_.fluidCount());
   pair_evaluations_ += search_.pairCount(0, nf);
   // Maxima for the next dt and a blow-up check.
-  double vmax2 = 0.0, amax2 = 0.0, mumax = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2, mumax)
-  for (long i = 0; i < nf; ++i) {
-    vmax2 = std::max(vmax2, ps_.v[i].squaredNorm());
-    amax2 = std::max(amax2, ps_.a[i].squaredNorm());
-    mumax = std::max(mumax, ps_.mu[i]);
-  }
-  max_speed_ = std::sqrt(vmax2);
-  max_accel_ = std::sqrt(amax2);
+  const double mumax = maxOverParticles(0, nf, [&](std::size_t i) { return ps_.mu[i]; });
+  max_speed_ = std::sqrt(maxOverParticles(0, nf, [&](std::size_t i) { return ps_.v[i].squaredNorm(); }));
+  max_accel_ = std::sqrt(maxOverParticles(0, nf, [&](std::size_t i) { return ps_.a[i].squaredNorm(); }));
   max_nu_ = case_.numerics.viscosity == ViscosityModel::None ? 0.0 : mumax / eos_.rho0();
   StabilityGuard::checkFields(ps_, steps_);
 }
@@ -168,10 +162,9 @@ std::pair<double, std::string> SphSolver<D, K>::nextDt() const {
 
 template <int D, class K>
 void SphSolver<D, K>::kick(double dt_half) {
-  const long nf = static_cast<long>(ps_.fluidCount());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < nf; ++i)
+  forEachParticle(0, static_cast<long>(ps_.fluidCount()), [&](std::size_t i) {
     if (!ps_.frozen[i]) ps_.v[i] += dt_half * ps_.a[i];
+  });
 }
 
 template <int D, class K>
@@ -191,12 +184,11 @@ void SphSolver<D, K>::step() {
   hydro_->beforeDrift(ps_, dt);
   // Drift.
   const auto& grid = search_.grid();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < nf; ++i) {
-    if (ps_.frozen[i]) continue;
+  forEachParticle(0, nf, [&](std::size_t i) {
+    if (ps_.frozen[i]) return;
     ps_.x[i] += dt * ps_.v[i];
     if (grid.anyPeriodic()) grid.wrap(ps_.x[i]);
-  }
+  });
   if (moving_walls_)
     for (long w = nf; w < n; ++w) {
       ps_.x[w] += dt * ps_.vwall[w];

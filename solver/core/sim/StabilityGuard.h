@@ -13,6 +13,7 @@
 
 #include "common/Error.h"
 #include "particles/ParticleSet.h"
+#include "physics/PairLoop.h"
 #include "scene/SubstrateSlab.h"
 
 namespace splat {
@@ -27,11 +28,8 @@ class StabilityGuard {
   static void checkKinematics(const ParticleSet<D>& ps, double c0, const SubstrateSlab<D>& slab, long step) {
     const long nf = static_cast<long>(ps.fluidCount());
     const double vmax2 = kMaxMach * kMaxMach * c0 * c0;
-    int bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : bad)
-    for (long i = 0; i < nf; ++i)
-      if (!(kinematicsOk(ps, i, vmax2, slab))) bad = 1;
-    if (!bad) return;
+    const double bad = maxOverParticles(0, nf, [&](std::size_t i) { return kinematicsOk(ps, i, vmax2, slab) ? 0.0 : 1.0; });
+    if (bad == 0.0) return;
     for (long i = 0; i < nf; ++i) {
       const auto& x = ps.x[i];
       const auto& v = ps.v[i];
@@ -55,12 +53,10 @@ class StabilityGuard {
   template <int D>
   static void checkFields(const ParticleSet<D>& ps, long step) {
     const long nf = static_cast<long>(ps.fluidCount());
-    int bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : bad)
-    for (long i = 0; i < nf; ++i)
-      if (!(ps.rho[i] > 0.0 && std::isfinite(ps.rho[i]) && std::isfinite(ps.p[i]) && ps.a[i].allFinite()))
-        bad = 1;
-    if (!bad) return;
+    const double bad = maxOverParticles(0, nf, [&](std::size_t i) {
+      return ps.rho[i] > 0.0 && std::isfinite(ps.rho[i]) && std::isfinite(ps.p[i]) && ps.a[i].allFinite() ? 0.0 : 1.0;
+    });
+    if (bad == 0.0) return;
     // Name the cause, not its spread: a bad density poisons its neighbours' accelerations.
     for (long i = 0; i < nf; ++i)
       if (!(ps.rho[i] > 0.0 && std::isfinite(ps.rho[i])))

@@ -84,13 +84,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     const auto& qw = ps.fields.values(f_.wall_heat);
     const long n = static_cast<long>(conducting_ ? ps.size() : ps.fluidCount());
     const long nf = static_cast<long>(ps.fluidCount());
-    double q = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : q)
-    for (long i = 0; i < n; ++i) {
-      u[i] += du[i] * dt_part;
-      if (i < nf) q += ps.m[i] * qw[i] * dt_part;
-    }
-    if (!conducting_) substrate_heat_ += q;
+    forEachParticle(0, n, [&](std::size_t i) { u[i] += du[i] * dt_part; });
+    if (!conducting_) substrate_heat_ += sumOverParticles(0, nf, [&](std::size_t i) { return ps.m[i] * qw[i] * dt_part; });
     updateStates(ps);
   }
 
@@ -140,13 +135,12 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     auto& ph = ps.fields.values(f_.phase);
     const auto& u = ps.fields.values(f_.u);
     const long nf = static_cast<long>(ps.fluidCount());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
+    forEachParticle(0, nf, [&](std::size_t i) {
       const ThermalState s = rule_.state(u[i]);
       T[i] = s.temperature;
       fl[i] = s.liquid_fraction;
       ph[i] = static_cast<double>(s.phase);
-    }
+    });
     if (conducting_)
       for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j) {
         T[j] = u[j] / sub_.specific_heat;
@@ -196,8 +190,7 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     // by half a step, and in the stiff water-hammer phase that drifts the energy budget by percent.
     vend_.resize(nf);
     const double half = 0.5 * ctx.dt;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) vend_[i] = ps.frozen[i] ? Vec(Vec::Zero()) : Vec(ps.v[i] + half * ps.a[i]);
+    forEachParticle(0, nf, [&](std::size_t i) { vend_[i] = ps.frozen[i] ? Vec(Vec::Zero()) : Vec(ps.v[i] + half * ps.a[i]); });
     loop.forEach(0, last, [&](std::size_t i) {
       const bool iwall = loop.isWall(i);
       const Vec xi = ps.x[i];

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "case/Case.h"
+#include "physics/PairLoop.h"
 #include "physics/TaitEos.h"
 #include "physics/hydro/MomentumTerm.h"
 
@@ -20,10 +21,10 @@ class ArtificialStress : public MomentumTerm<D> {
   }
   void prepare(const MomentumInputs<D>& in) {
     const auto& ps = in.ps;
-    const long n = static_cast<long>(ps.size());
-    R_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (long j = 0; j < n; ++j) R_[j] = ps.p[j] < 0.0 ? -eps_ * ps.p[j] / (ps.rho[j] * ps.rho[j]) : 0.0;
+    R_.resize(ps.size());
+    forEachParticle(0, static_cast<long>(ps.size()), [&](std::size_t j) {
+      R_[j] = ps.p[j] < 0.0 ? -eps_ * ps.p[j] / (ps.rho[j] * ps.rho[j]) : 0.0;
+    });
   }
   void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
     const double f = kernel_.W(p.r) * inv_wdx_;

@@ -37,9 +37,8 @@ class ContinuityDensity final : public DensityFormulation<D, K> {
   void beforeDrift(ParticleSet<D>& ps, double dt) override {
     const auto& ra = ps.fields.values(rate_a_);
     const auto& rd = ps.fields.values(diffusion_);
-    const long nf = static_cast<long>(ps.fluidCount());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) ps.rho[i] += 0.5 * dt * (ps.drho[i] + rd[i] + 0.5 * dt * ra[i]);
+    forEachParticle(0, static_cast<long>(ps.fluidCount()),
+                    [&](std::size_t i) { ps.rho[i] += 0.5 * dt * (ps.drho[i] + rd[i] + 0.5 * dt * ra[i]); });
   }
 
   void afterSearch(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, double half_dt) override {
@@ -82,9 +81,8 @@ class ContinuityDensity final : public DensityFormulation<D, K> {
  private:
   void floor(ParticleSet<D>& ps) const {
     if (rho_floor_ <= 0.0) return;
-    const long nf = static_cast<long>(ps.fluidCount());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) ps.rho[i] = std::max(ps.rho[i], rho_floor_);
+    forEachParticle(0, static_cast<long>(ps.fluidCount()),
+                    [&](std::size_t i) { ps.rho[i] = std::max(ps.rho[i], rho_floor_); });
   }
 
   double delta_, h_, p_cav_;

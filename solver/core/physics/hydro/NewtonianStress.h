@@ -41,11 +41,10 @@ class NewtonianStressViscosity : public MomentumTerm<D> {
   }
   void prepare(const MomentumInputs<D>& in) {
     const auto& ps = in.ps;
-    const long nf = static_cast<long>(ps.fluidCount());
-    tau_r2_.resize(nf);
+    tau_r2_.resize(ps.fluidCount());
     const auto& tau = *in.tau;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) tau_r2_[i] = tau[i] * (1.0 / (ps.rho[i] * ps.rho[i]));
+    forEachParticle(0, static_cast<long>(ps.fluidCount()),
+                    [&](std::size_t i) { tau_r2_[i] = tau[i] * (1.0 / (ps.rho[i] * ps.rho[i])); });
   }
   void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
     if (p.wall) return;

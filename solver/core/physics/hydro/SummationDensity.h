@@ -23,10 +23,9 @@ class SummationDensity final : public DensityFormulation<D, K> {
     });
   }
   void pressures(ParticleSet<D>& ps, const TaitEos& eos) const override {
-    const long nf = static_cast<long>(ps.fluidCount());
     const double rho0 = eos.rho0();
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) ps.p[i] = eos.pressure(std::max(ps.rho[i], rho0));
+    forEachParticle(0, static_cast<long>(ps.fluidCount()),
+                    [&](std::size_t i) { ps.p[i] = eos.pressure(std::max(ps.rho[i], rho0)); });
   }
 };
 

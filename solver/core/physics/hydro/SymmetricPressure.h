@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "case/Case.h"
+#include "physics/PairLoop.h"
 #include "physics/TaitEos.h"
 #include "physics/hydro/MomentumTerm.h"
 
@@ -18,10 +19,8 @@ class SymmetricPressure : public MomentumTerm<D> {
   void configure(const Case& c, const TaitEos&, const K&) { this->on = c.numerics.pressure_term == PressureTerm::Symmetric; }
   void prepare(const MomentumInputs<D>& in) {
     const auto& ps = in.ps;
-    const long n = static_cast<long>(ps.size());
-    pr2_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (long j = 0; j < n; ++j) pr2_[j] = ps.p[j] / (ps.rho[j] * ps.rho[j]);  // once per particle, not per pair
+    pr2_.resize(ps.size());  // once per particle, not per pair
+    forEachParticle(0, static_cast<long>(ps.size()), [&](std::size_t j) { pr2_[j] = ps.p[j] / (ps.rho[j] * ps.rho[j]); });
   }
   void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
     const double s = p.wall ? std::max(pr2_[p.i], 0.0) + std::max(pr2_[p.j], 0.0) : pr2_[p.i] + pr2_[p.j];

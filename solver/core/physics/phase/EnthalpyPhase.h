@@ -97,8 +97,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
       if (frozen_at_ >= 0 && eject_) markDetached(ctx);
     }
     const bool all = frozen_at_ >= 0;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nf; ++i) {
+    forEachParticle(0, nf, [&](std::size_t i) {
       const bool solid = ph[i] == static_cast<double>(Phase::Solid);
       if (eject_ && ej[i] == 0.0 && outsideBox(ps.x[i])) ej[i] = 1.0;
       if (ej[i] != 0.0 || all || (solid_is_wall_ && solid)) {
@@ -111,7 +110,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
         ps.frozen[i] = 0;  // re-melted
       }
       if (ramp) ps.mu[i] = mu_l_ * std::pow(ramp_, 1.0 - fl[i]);
-    }
+    });
   }
 
   bool outsideBox(const VecD<D>& x) const {
