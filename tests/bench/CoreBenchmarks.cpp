@@ -73,15 +73,18 @@ struct DamBreakParts {
   }
 };
 
-// Cell-list counting sort + neighbour lists (rebuilt every step in a run).
+// Cell-list counting sort + neighbour lists (rebuilt every step in a run), with cells of
+// 1/range(0) of a support (numerics.cells_per_support: the lists are the same, only the cost differs).
 template <int D>
 void BM_NeighbourSearch(benchmark::State& state) {
   DamBreakParts<D> d;
+  d.search.grid().setCellsPerSupport(static_cast<int>(state.range(0)));
+  d.search.update(d.ps);
   for (auto _ : state) d.search.update(d.ps);
   d.counters(state);
 }
-BENCHMARK_TEMPLATE(BM_NeighbourSearch, 2)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK_TEMPLATE(BM_NeighbourSearch, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_NeighbourSearch, 2)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_NeighbourSearch, 3)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Eq. 1 over the lists.
 template <int D>
@@ -119,7 +122,9 @@ BENCHMARK_TEMPLATE(BM_Momentum, 3)->Unit(benchmark::kMillisecond)->UseRealTime()
 // A whole kick-drift-kick step as `splatsph run` takes it (continuity + delta-SPH, walls, checks).
 template <int D>
 void BM_Step(benchmark::State& state) {
-  auto sim = makeSimulation(readCase(damBreakCase(D)));
+  Case c = readCase(damBreakCase(D));
+  c.numerics.cells_per_support = static_cast<int>(state.range(0));
+  auto sim = makeSimulation(c);
   for (int s = 0; s < 20; ++s) sim->step();  // past the first list-stride growth and re-sort
   const RunEstimate est = sim->estimate();
   for (auto _ : state) sim->step();
@@ -127,8 +132,8 @@ void BM_Step(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * n);  // items/s = particle-steps/s
   state.counters["particles"] = static_cast<double>(n);
 }
-BENCHMARK_TEMPLATE(BM_Step, 2)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK_TEMPLATE(BM_Step, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_Step, 2)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_Step, 3)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace splat
