@@ -5,6 +5,7 @@ splat_gtest(splat_core_tests LABEL unit SOURCES
   SceneTest.cpp
   InstabilityTest.cpp
   CanonicalOrderTest.cpp
+  MomentumTermTest.cpp
 )
 
 # One thread (so no thread waits at a barrier): the validation scenes are small (0.7k-4k particles),

@@ -15,8 +15,8 @@ namespace splat {
 template <int D, class K>
 std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
   std::vector<std::unique_ptr<PhysicsModel<D, K>>> models;
-  // Order = call order: the phase rule (freezing, mushy viscosity in beforeForces), surface tension
-  // (forces), then the energy equation last, so that its work terms see every acceleration.
+  // Order = call order within each stage: the phase rule (freezing, mushy viscosity in beforeForces),
+  // surface tension (addForces), the energy equation (its rates in afterForces, after every force).
   if (c.physics.phase == PhaseModelType::Enthalpy) models.push_back(std::make_unique<EnthalpyPhase<D, K>>(c));
   if (c.physics.surface_tension == SurfaceTensionModel::PairwiseCosine)
     models.push_back(std::make_unique<PairwiseCosine<D, K>>(c));

@@ -1,0 +1,119 @@
+// The momentum equation's term fold (physics/hydro/MomentumEquation.h): each term's contribution
+// equals its brute-force pair sum, a term the case leaves off adds nothing, and a new term written
+// outside the core joins the same single pass by its place in the term list.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kernel/WendlandC2.h"
+#include "physics/PairLoop.h"
+#include "physics/hydro/MomentumEquation.h"
+#include "PhysicsScenes.h"
+
+namespace splat {
+namespace {
+
+using K = WendlandC2<2>;
+
+/// A test-only term: a_i += c x_ij W_ij over fluid pairs (any law would do; this one is simple to sum by hand).
+template <int D, class Kern>
+class LinearPairSpring : public MomentumTerm<D> {
+ public:
+  void configure(const Case&, const TaitEos&, const Kern& kernel) {
+    this->on = true;
+    kernel_ = kernel;
+  }
+  void prepare(const MomentumInputs<D>&) {}
+  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+    if (!p.wall) acc += (coefficient * kernel_.W(p.r)) * p.d;
+  }
+  static constexpr double coefficient = 3.0e4;
+
+ private:
+  Kern kernel_{1.0};
+};
+
+struct Cloud {
+  Case c = testing::hydroCase(2, 1e-3, 1000.0, 1e-3);
+  K kernel{1.3e-3};
+  TaitEos eos{1000.0, 10.0, 7.0, 0.0};
+  ParticleSet<2> ps;
+  NeighbourSearch<2> search{kernel.support()};
+  Cloud() {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> jitter(-0.2e-3, 0.2e-3), speed(-0.5, 0.5);
+    for (int a = 0; a < 20; ++a)
+      for (int b = 0; b < 20; ++b) {
+        const VecD<2> x(a * 1e-3 + jitter(rng), b * 1e-3 + jitter(rng)), v(speed(rng), speed(rng));
+        ps.add(ParticleKind::Fluid, x, v, 1e-3, 1000.0 + 20.0 * jitter(rng) / 1e-3, 1e-3);
+      }
+    for (std::size_t i = 0; i < ps.size(); ++i) ps.p[i] = eos.pressure(ps.rho[i]);
+    search.update(ps);
+  }
+};
+
+TEST(MomentumTerms, PressureAndArtificialViscosityEqualTheirBruteForceSums) {
+  Cloud s;
+  s.c.numerics.viscosity = ViscosityModel::None;
+  s.c.numerics.artificial_viscosity_alpha = 0.1;
+  MomentumEquation<2, K> momentum;
+  momentum.configure(s.c, s.eos, s.kernel, VecD<2>::Zero());
+  ASSERT_TRUE(momentum.isOn<SymmetricPressure>());
+  ASSERT_TRUE(momentum.isOn<ArtificialViscosity>());
+  ASSERT_FALSE(momentum.isOn<MorrisViscosity>());
+  const PairLoop<2> loop(s.ps, s.search);
+  momentum.evaluate(s.ps, loop, s.kernel, MomentumInputs<2>{s.ps, nullptr});
+  const double h = s.kernel.h(), eta2 = 0.01 * h * h, c0 = s.eos.soundSpeed();
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    VecD<2> a = VecD<2>::Zero();
+    for (std::size_t j = 0; j < s.ps.size(); ++j) {
+      const VecD<2> d = s.ps.x[i] - s.ps.x[j];
+      const double r = d.norm();
+      if (j == i || r >= s.kernel.support()) continue;
+      const VecD<2> gradW = s.kernel.gradFactor(r) * d;
+      double pi = s.ps.p[i] / (s.ps.rho[i] * s.ps.rho[i]) + s.ps.p[j] / (s.ps.rho[j] * s.ps.rho[j]);
+      const double vr = (s.ps.v[i] - s.ps.v[j]).dot(d);
+      if (vr < 0) {
+        const double mu = h * vr / (r * r + eta2);
+        pi += -0.1 * c0 * mu / (0.5 * (s.ps.rho[i] + s.ps.rho[j]));
+      }
+      a -= s.ps.m[j] * pi * gradW;
+    }
+    worst = std::max(worst, (a - s.ps.a[i]).norm());
+    scale = std::max(scale, a.norm());
+  }
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst, 1e-12 * scale);
+}
+
+TEST(MomentumTerms, ATermAddedToTheListJoinsThePassAndAddsExactlyItsSum) {
+  Cloud s;
+  MomentumEquation<2, K> base;
+  MomentumEquationOf<2, K, SymmetricPressure, ArtificialViscosity, ArtificialStress, WallRepulsion,
+                     NoSlipWallTraction, NewtonianStressViscosity, MorrisViscosity, LinearPairSpring>
+      extended;
+  s.c.numerics.viscosity = ViscosityModel::Morris;
+  base.configure(s.c, s.eos, s.kernel, VecD<2>::Zero());
+  extended.configure(s.c, s.eos, s.kernel, VecD<2>::Zero());
+  const PairLoop<2> loop(s.ps, s.search);
+  base.evaluate(s.ps, loop, s.kernel, MomentumInputs<2>{s.ps, nullptr});
+  const std::vector<VecD<2>> a0 = s.ps.a;
+  extended.evaluate(s.ps, loop, s.kernel, MomentumInputs<2>{s.ps, nullptr});
+  double worst = 0.0, scale = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    VecD<2> spring = VecD<2>::Zero();
+    for (std::size_t j = 0; j < s.ps.size(); ++j) {
+      const VecD<2> d = s.ps.x[i] - s.ps.x[j];
+      if (j != i && d.norm() < s.kernel.support()) spring += LinearPairSpring<2, K>::coefficient * s.kernel.W(d.norm()) * d;
+    }
+    worst = std::max(worst, (s.ps.a[i] - a0[i] - spring).norm());
+    scale = std::max(scale, spring.norm());
+    total = std::max(total, a0[i].norm());
+  }
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst, 1e-12 * std::max(scale, total));  // the extra term re-associates the others' sums
+}
+
+}  // namespace
+}  // namespace splat
