@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "particles/ParticleSet.h"
-#include "sim/StabilityGuard.h"
+#include "scene/SubstrateSlab.h"
 
 namespace splat {
 

@@ -6,8 +6,6 @@
 
 namespace splat {
 
-int wallLayers(double support, double dx) { return static_cast<int>(std::ceil(support / dx - 1e-9)); }
-
 template <int D>
 SceneBuilder<D>::SceneBuilder(double dx, double rho0, double mu, std::function<double(double)> W, double support)
     : dx_(dx), rho0_(rho0), mu_(mu), W_(std::move(W)), support_(support) {}
@@ -184,23 +182,20 @@ Scene<D> buildScene(const Case& c, std::function<double(double)> W, double suppo
   }
   for (const auto& fb : c.fluid_boxes)
     b.addFluidBox(internal<D>(fb.min), internal<D>(fb.max), internal<D>(fb.velocity), fb.temperature);
-  if (c.substrate.enabled) {
-    const double d = c.droplet.diameter;
-    const double L = c.substrate.length > 0 ? c.substrate.length : 6 * d;
-    const double Wy = c.substrate.width > 0 ? c.substrate.width : 6 * d;
+  const SubstrateSlab<D> slab = substrateSlab<D>(c, support);
+  if (slab.enabled) {
     Vec lo = Vec::Zero(), hi = Vec::Zero();
-    lo[0] = -0.5 * L;
-    hi[0] = 0.5 * L;
-    if constexpr (D == 3) {
-      lo[1] = -0.5 * Wy;
-      hi[1] = 0.5 * Wy;
+    for (int a = 0; a < D - 1; ++a) {
+      lo[a] = -slab.half_extent[a];
+      hi[a] = slab.half_extent[a];
     }
-    const int sub_layers = std::max(layers, static_cast<int>(std::lround(c.substrate.thickness / dx)));
-    b.addSubstrate(lo, hi, sub_layers, c.substrate.temperature);
+    b.addSubstrate(lo, hi, slab.layers, c.substrate.temperature);
   }
   for (const auto& wb : c.wall_boxes)
     b.addWallBox(internal<D>(wb.min), internal<D>(wb.max), wb.open_top, layers, wb.temperature);
-  return b.build();
+  Scene<D> s = b.build();
+  s.slab = slab;
+  return s;
 }
 
 template class SceneBuilder<2>;

@@ -6,6 +6,7 @@
 
 #include "case/Case.h"
 #include "particles/ParticleSet.h"
+#include "scene/SubstrateSlab.h"
 
 namespace splat {
 
@@ -15,6 +16,9 @@ struct Scene {
   ParticleSet<D> particles;
   std::vector<double> temperature;  ///< initial temperature per particle (in particle order)
   double max_speed = 0.0;           ///< largest initial speed
+  /// The substrate no fluid particle may pass: buildScene() sets it from the case; a scene built
+  /// here by hand has none (disabled) unless the caller sets it (substrateSlab()).
+  SubstrateSlab<D> slab;
 };
 
 template <int D>
@@ -59,8 +63,5 @@ class SceneBuilder {
 /// covers the kernel support.
 template <int D>
 Scene<D> buildScene(const Case& c, std::function<double(double)> W, double support);
-
-/// Wall layers needed to cover the kernel support: ceil(support/dx).
-int wallLayers(double support, double dx);
 
 }  // namespace splat

@@ -67,16 +67,7 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
   hs_.gravity = toInternal<D>(c.physics.gravity);
   for (std::size_t w = ps_.fluidCount(); w < ps_.size(); ++w)
     if (ps_.vwall[w].squaredNorm() > 0) moving_walls_ = true;
-  if (c.substrate.enabled) {
-    // The same slab as buildScene(): max(kernel-support layers, thickness/dx) rows below z = 0.
-    const double dx = c.numerics.spacing, d = c.droplet.diameter;
-    const int layers = std::max(wallLayers(kernel_.support(), dx),
-                                static_cast<int>(std::lround(c.substrate.thickness / dx)));
-    slab_.enabled = true;
-    slab_.depth = layers * dx;
-    slab_.half_extent[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
-    if constexpr (D == 3) slab_.half_extent[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
-  }
+  slab_ = scene.slab;
   // Tension limit p >= -p_cav (cavitation): continuity density is floored at the EOS inverse of -p_cav.
   if (c.numerics.cavitation_pressure > 0.0) rho_cavitation_ = eos_.density(-c.numerics.cavitation_pressure);
   if (hs_.density == DensityModel::Continuity) applyCavitationFloor();

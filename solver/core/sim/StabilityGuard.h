@@ -13,16 +13,9 @@
 
 #include "common/Error.h"
 #include "particles/ParticleSet.h"
+#include "scene/SubstrateSlab.h"
 
 namespace splat {
-
-/// The substrate slab a fluid particle must never pass: z in [-depth, 0] over |x_a| <= half_extent[a].
-template <int D>
-struct SubstrateSlab {
-  bool enabled = false;
-  double depth = 0.0;                       ///< wall thickness below z = 0, m
-  VecD<D> half_extent = VecD<D>::Zero();    ///< lateral half sizes (last component unused), m
-};
 
 class StabilityGuard {
  public:

@@ -20,6 +20,7 @@
 //    splat is frozen, droplet particles with no chain of neighbours to the substrate;
 //  (the core's diagnostics sum the mass fractions of the three phases from the Phase field).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -29,6 +30,7 @@
 #include "physics/PhysicsModel.h"
 #include "physics/heat/ThermalFields.h"
 #include "physics/phase/EnthalpyRule.h"
+#include "scene/SubstrateSlab.h"
 
 namespace splat {
 
@@ -44,12 +46,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
         quiescent_on_(c.physics.freeze_quiescent && c.droplet.enabled && c.droplet.speed > 0),
         quiet_speed_(c.physics.quiescent_speed_ratio * c.droplet.speed),
         quiet_time_(c.physics.quiescent_duration),
-        eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled) {
-    const double d = c.droplet.diameter;
-    half_[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
-    half_[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
-    top_ = c.physics.ejecta_height_ratio * d;
-  }
+        eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled),
+        half_(substrateHalfExtent(c)), top_(c.physics.ejecta_height_ratio * c.droplet.diameter) {}
 
   /// Time at which the quiescent splat was frozen (negative: not yet).
   double frozenSince() const { return frozen_at_; }
@@ -177,7 +175,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   double quiet_speed_, quiet_time_;
   double quiet_from_ = -1.0, frozen_at_ = -1.0;
   bool eject_;
-  double half_[2] = {0, 0}, top_ = 0.0;
+  std::array<double, 2> half_;  ///< the substrate's lateral half sizes (scene/SubstrateSlab.h)
+  double top_;
   int ejected_ = -1;
   ThermalFields f_;
 };
