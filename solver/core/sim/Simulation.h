@@ -1,24 +1,14 @@
 #pragma once
 // The dimension-erased face of a running SPH simulation, as the run loop and the CLI see it.
 // makeSimulation() picks the dimension and kernel from the case.
-#include <map>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "case/Case.h"
 #include "output/Frame.h"
+#include "time/DtStatistics.h"
 
 namespace splat {
-
-/// Time-step statistics for run.json.
-struct DtStatistics {
-  long steps = 0;
-  double min = 0.0, max = 0.0, mean = 0.0;
-  std::map<std::string, long> governing;  ///< limit name (cfl, viscous, force, capillary, thermal, fixed) -> steps
-  std::vector<double> histogram_edges;     ///< log-spaced bin edges, s
-  std::vector<long> histogram_counts;
-};
 
 /// Estimates printed by `splatsph check` before anything is spent.
 struct RunEstimate {

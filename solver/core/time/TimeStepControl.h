@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "case/Case.h"
-#include "sim/Simulation.h"
+#include "time/DtStatistics.h"
 
 namespace splat {
 
