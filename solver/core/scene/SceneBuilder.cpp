@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/Error.h"
+#include "particles/Axes.h"
 
 namespace splat {
 
@@ -157,16 +158,6 @@ Scene<D> SceneBuilder<D>::build() const {
   return s;
 }
 
-namespace {
-template <int D>
-VecD<D> internal(const Vec3& f) {
-  VecD<D> v;
-  if constexpr (D == 2) v << f[0], f[2];
-  else v << f[0], f[1], f[2];
-  return v;
-}
-}  // namespace
-
 template <int D>
 Scene<D> buildScene(const Case& c, std::function<double(double)> W, double support) {
   const double dx = c.numerics.spacing;
@@ -176,12 +167,12 @@ Scene<D> buildScene(const Case& c, std::function<double(double)> W, double suppo
   using Vec = VecD<D>;
   if (c.droplet.enabled) {
     const double th = c.droplet.impact_angle, V = c.droplet.speed;
-    const Vec vel = internal<D>({V * std::sin(th), 0.0, -V * std::cos(th)});
+    const Vec vel = toInternal<D>({V * std::sin(th), 0.0, -V * std::cos(th)});
     const double gap = c.droplet.gap > 0 ? c.droplet.gap : support;
     b.addDroplet(Vec::Zero(), gap, c.droplet.diameter, c.droplet.lattice, vel, c.droplet.temperature);
   }
   for (const auto& fb : c.fluid_boxes)
-    b.addFluidBox(internal<D>(fb.min), internal<D>(fb.max), internal<D>(fb.velocity), fb.temperature);
+    b.addFluidBox(toInternal<D>(fb.min), toInternal<D>(fb.max), toInternal<D>(fb.velocity), fb.temperature);
   const SubstrateSlab<D> slab = substrateSlab<D>(c, support);
   if (slab.enabled) {
     Vec lo = Vec::Zero(), hi = Vec::Zero();
@@ -192,7 +183,7 @@ Scene<D> buildScene(const Case& c, std::function<double(double)> W, double suppo
     b.addSubstrate(lo, hi, slab.layers, c.substrate.temperature);
   }
   for (const auto& wb : c.wall_boxes)
-    b.addWallBox(internal<D>(wb.min), internal<D>(wb.max), wb.open_top, layers, wb.temperature);
+    b.addWallBox(toInternal<D>(wb.min), toInternal<D>(wb.max), wb.open_top, layers, wb.temperature);
   Scene<D> s = b.build();
   s.slab = slab;
   return s;

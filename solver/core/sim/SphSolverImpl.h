@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/Error.h"
+#include "particles/Axes.h"
 #include "physics/ContinuityDensity.h"
 #include "physics/DensitySummation.h"
 #include "physics/ModelFactory.h"
@@ -15,16 +16,6 @@
 #include "sim/SphSolver.h"
 
 namespace splat {
-
-namespace {
-template <int D>
-VecD<D> toInternal(const Vec3& f) {
-  VecD<D> v;
-  if constexpr (D == 2) v << f[0], f[2];
-  else v << f[0], f[1], f[2];
-  return v;
-}
-}  // namespace
 
 template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c)

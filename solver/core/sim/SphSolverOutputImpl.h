@@ -2,24 +2,12 @@
 // Frames, diagnostics and estimates of SphSolver<D, K> (frame contract: docs/output-format.md).
 #include <cmath>
 
+#include "particles/Axes.h"
 #include "sim/SphSolver.h"
 
 namespace splat {
 
 namespace {
-/// Internal axes -> frame axes (2D (x, z) -> (x, 0, z)).
-template <int D>
-void toFrame(const VecD<D>& v, double* out) {
-  if constexpr (D == 2) {
-    out[0] = v[0];
-    out[1] = 0.0;
-    out[2] = v[1];
-  } else {
-    out[0] = v[0];
-    out[1] = v[1];
-    out[2] = v[2];
-  }
-}
 NamedArray scalarArray(const std::string& name, std::size_t n, ArrayType t = ArrayType::Float64) {
   NamedArray a;
   a.name = name;
