@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-namespace splat {
+#include "particles/ArrayType.h"
 
-enum class ArrayType { Float64, Int32, Int64 };
+namespace splat {
 
 /// A named array; values are stored as double and converted by the writer to `type`.
 struct NamedArray {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "common/Error.h"
-#include "output/Frame.h"
+#include "particles/ArrayType.h"
 
 namespace splat {
 
