@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "case/CaseReader.h"
+#include "case/Schema.h"
 #include "sim/Simulation.h"
 
 #ifndef SPLAT_SOURCE_DIR
@@ -46,9 +47,7 @@ BenchResult runOne(const Case& c, const std::string& scene, int threads, long st
   const double cpu = cpuSeconds() - cpu0;
   BenchResult r;
   r.scene = scene;
-  r.kernel = c.numerics.kernel == KernelType::CubicSpline ? "cubic_spline"
-             : c.numerics.kernel == KernelType::WendlandC2 ? "wendland_c2"
-                                                            : "wendland_c4";
+  r.kernel = kernelName(c.numerics.kernel);
   r.threads = threads;
   r.fluid = est.fluid_particles;
   r.particles = est.fluid_particles + est.wall_particles;

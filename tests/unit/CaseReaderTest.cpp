@@ -5,10 +5,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "case/CaseReader.h"
+#include "case/Schema.h"
 #include "common/Error.h"
+#include "physics/surface/CalibrationFile.h"
 
 using namespace splat;
 
@@ -113,4 +116,16 @@ TEST(CaseReader, FormatDocIsCurrent) {
   ASSERT_TRUE(in) << "docs/case-format.md is missing; regenerate with `splatsph case-format`";
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(doc, caseFormatMarkdown()) << "docs/case-format.md is stale: rerun this test with SPLAT_UPDATE_DOCS=1";
+}
+
+// Enum names outside the reader (calibration files, the benchmark table) are the schema's own.
+TEST(CaseSchema, EnumNamesAreTheCaseFileNames) {
+  EXPECT_EQ(kernelName(KernelType::CubicSpline), "cubic_spline");
+  EXPECT_EQ(kernelName(KernelType::WendlandC4), "wendland_c4");
+  EXPECT_EQ(surfaceTensionName(SurfaceTensionModel::PairwiseCosine), "pairwise_cosine");
+  EXPECT_STREQ(kernelKey(KernelType::WendlandC2), "wendland_c2");
+  EXPECT_STREQ(surfaceModelKey(SurfaceTensionModel::Csf), "csf");
+  EXPECT_EQ(enumName("numerics.density", static_cast<int>(DensityModel::Continuity)), "continuity");
+  EXPECT_THROW(enumName("numerics.spacing", 0), std::logic_error);
+  EXPECT_THROW(enumName("numerics.kernel", 3), std::logic_error);
 }

@@ -1,4 +1,6 @@
 // Every key of the case file, in one place. Adding a model option means adding its key here.
+#include <stdexcept>
+
 #include "case/Schema.h"
 
 namespace splat {
@@ -155,6 +157,14 @@ const Schema<FluidBox>& fluidBoxSchema() {
 const Schema<WallBox>& wallBoxSchema() {
   static const Schema<WallBox> s = makeWallBoxSchema();
   return s;
+}
+
+const std::string& enumName(const std::string& path, int value) {
+  const KeySpec<Case>* k = caseSchema().find(path);
+  if (!k || k->type != KeyType::Enum) throw std::logic_error("enumName: " + path + " is not an enum key of the case");
+  if (value < 0 || static_cast<std::size_t>(value) >= k->choices.size())
+    throw std::logic_error("enumName: value " + std::to_string(value) + " out of range for " + path);
+  return k->choices[static_cast<std::size_t>(value)];
 }
 
 }  // namespace splat

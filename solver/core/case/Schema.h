@@ -127,4 +127,13 @@ const Schema<Material>& materialSchema();
 const Schema<FluidBox>& fluidBoxSchema();
 const Schema<WallBox>& wallBoxSchema();
 
+/// The case-file name of value `value` of the enum key `path` of caseSchema(), e.g.
+/// enumName("numerics.kernel", 1) == "wendland_c2": the schema is the one place enum names are
+/// spelled. Throws std::logic_error when `path` is not an enum key or `value` is out of range.
+const std::string& enumName(const std::string& path, int value);
+inline const std::string& kernelName(KernelType k) { return enumName("numerics.kernel", static_cast<int>(k)); }
+inline const std::string& surfaceTensionName(SurfaceTensionModel m) {
+  return enumName("physics.surface_tension", static_cast<int>(m));
+}
+
 }  // namespace splat

@@ -12,7 +12,6 @@ template <int D>
 class CubicSpline {
  public:
   static constexpr int dimension = D;
-  static constexpr const char* name() { return "cubic_spline"; }
   /// Norm sigma_D: W integrates to 1 over R^D.
   static constexpr double sigma() { return D == 2 ? 10.0 / (7.0 * kPi) : 1.0 / kPi; }
 

@@ -9,7 +9,6 @@ template <int D>
 class WendlandC2 {
  public:
   static constexpr int dimension = D;
-  static constexpr const char* name() { return "wendland_c2"; }
   static constexpr double sigma() { return D == 2 ? 7.0 / (4.0 * kPi) : 21.0 / (16.0 * kPi); }
 
   explicit WendlandC2(double h)

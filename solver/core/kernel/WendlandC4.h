@@ -10,7 +10,6 @@ template <int D>
 class WendlandC4 {
  public:
   static constexpr int dimension = D;
-  static constexpr const char* name() { return "wendland_c4"; }
   static constexpr double sigma() { return D == 2 ? 9.0 / (4.0 * kPi) : 495.0 / (256.0 * kPi); }
 
   explicit WendlandC4(double h)

@@ -8,6 +8,7 @@
 
 #include <toml++/toml.h>
 
+#include "case/Schema.h"
 #include "common/Error.h"
 
 namespace splat {
@@ -16,24 +17,9 @@ double CalibrationRelation::sigmaPerStrengthAt(double dx) const {
   return sigma_per_strength * std::pow(spacing / dx, spacing_exponent);
 }
 
-const char* kernelKey(KernelType k) {
-  switch (k) {
-    case KernelType::CubicSpline: return "cubic_spline";
-    case KernelType::WendlandC2: return "wendland_c2";
-    case KernelType::WendlandC4: return "wendland_c4";
-  }
-  return "?";
-}
+const char* kernelKey(KernelType k) { return kernelName(k).c_str(); }
 
-const char* surfaceModelKey(SurfaceTensionModel m) {
-  switch (m) {
-    case SurfaceTensionModel::None: return "none";
-    case SurfaceTensionModel::LennardJones: return "lennard_jones";
-    case SurfaceTensionModel::PairwiseCosine: return "pairwise_cosine";
-    case SurfaceTensionModel::Csf: return "csf";
-  }
-  return "?";
-}
+const char* surfaceModelKey(SurfaceTensionModel m) { return surfaceTensionName(m).c_str(); }
 
 namespace {
 template <class T>

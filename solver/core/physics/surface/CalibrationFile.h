@@ -33,6 +33,7 @@ struct CalibrationRelation {
   double sigmaPerStrengthAt(double dx) const;
 };
 
+/// The file's names of a kernel and a model: the case file's (kernelName(), surfaceTensionName()).
 const char* kernelKey(KernelType k);
 const char* surfaceModelKey(SurfaceTensionModel m);
 
