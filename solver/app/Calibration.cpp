@@ -11,6 +11,7 @@
 
 #include "common/Error.h"
 #include "kernel/CubicSpline.h"
+#include "kernel/KernelConstants.h"
 #include "kernel/WendlandC2.h"
 #include "kernel/WendlandC4.h"
 #include "physics/surface/PairForces.h"
@@ -19,8 +20,6 @@
 namespace splat {
 
 namespace {
-
-constexpr double kPiC = 3.14159265358979323846;
 
 SurfaceTensionModel modelOf(const Case& c) {
   return c.physics.surface_tension == SurfaceTensionModel::None ? SurfaceTensionModel::PairwiseCosine
@@ -100,7 +99,7 @@ inline double norm(const std::array<double, 3>& d) { return std::sqrt(d[0] * d[0
 double equivalentRadius(int D, std::size_t n, double dx, Lattice lattice) {
   const double V = std::pow(dx, D) * (lattice == Lattice::Square ? 1.0 : (D == 2 ? std::sqrt(3.0) / 2.0 : 1.0 / std::sqrt(2.0)));
   const double vol = static_cast<double>(n) * V;
-  return D == 2 ? std::sqrt(vol / kPiC) : std::cbrt(3.0 * vol / (4.0 * kPiC));
+  return D == 2 ? std::sqrt(vol / kPi) : std::cbrt(3.0 * vol / (4.0 * kPi));
 }
 
 double capillaryTime(const Case& c, double radius, double sigma) {
@@ -196,7 +195,7 @@ ModeTwoResult measureModeTwo(const Case& base, double radius, double strength, c
     const int D = c.dimension;
     const double R = equivalentRadius(D, ps.fluidCount(), c.numerics.spacing, c.droplet.lattice);
     const double omega = rayleighOmega(D, 2, sigma, c.material.density, R);
-    const double T = 2 * kPiC / omega;
+    const double T = 2 * kPi / omega;
     out.radius = R;
     out.rayleigh_period = T;
     advance(sim, s.settle_times * capillaryTime(c, R, sigma));
@@ -300,7 +299,7 @@ double measureContactAngle(const Case& base, double radius, double strength, con
       }
       const double H = top + 0.5 * dx, b = base_r + 0.5 * dx;
       if (base_r > 0) {
-        sum += 2.0 * std::atan(H / b) * 180.0 / kPiC;
+        sum += 2.0 * std::atan(H / b) * 180.0 / kPi;
         ++n;
       }
     }

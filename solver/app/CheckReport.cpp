@@ -5,13 +5,14 @@
 
 #include "case/CaseReader.h"
 #include "case/Dimensionless.h"
+#include "kernel/KernelConstants.h"
 
 namespace splat {
 
 void printCheckReport(std::ostream& os, const Case& c, const RunEstimate& e, bool with_resolved_case) {
   if (with_resolved_case) os << resolvedCaseToml(c) << "\n";
   const ImpactNumbers n = impactNumbers(c);
-  const double deg = 180.0 / M_PI;
+  const double deg = 180.0 / kPi;
   char b[256];
   auto line = [&](const char* fmt, auto... args) {
     std::snprintf(b, sizeof b, fmt, args...);

@@ -9,6 +9,7 @@
 #include "case/CaseReader.h"
 #include "case/Dimensionless.h"
 #include "common/Error.h"
+#include "kernel/KernelConstants.h"
 
 namespace splat {
 namespace fs = std::filesystem;
@@ -81,7 +82,7 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
         info.result.wall_seconds;
   const ImpactNumbers n = impactNumbers(c);
   j["impact"] = {{"reynolds", n.reynolds}, {"weber", n.weber}, {"ohnesorge", n.ohnesorge},
-                 {"sommerfeld", n.sommerfeld}, {"critical_angle_deg", n.critical_angle * 180.0 / M_PI},
+                 {"sommerfeld", n.sommerfeld}, {"critical_angle_deg", n.critical_angle * 180.0 / kPi},
                  {"stefan", n.stefan}};
   const std::string path = dir_ + "/run.json", tmp = path + ".tmp";
   {

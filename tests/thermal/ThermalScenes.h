@@ -7,6 +7,7 @@
 #include "case/Case.h"
 #include "case/CaseReader.h"
 #include "kernel/CubicSpline.h"
+#include "kernel/KernelConstants.h"
 #include "scene/SceneBuilder.h"
 #include "sim/SphSolver.h"
 
@@ -82,7 +83,7 @@ struct Neumann {
     const double r = std::sqrt(m.diffusivitySolid() / m.diffusivityLiquid());
     auto g = [&](double l) {
       return Ss * std::exp(-l * l) / std::erf(l) - Sl / r * std::exp(-l * l * r * r) / std::erfc(l * r) -
-             l * std::sqrt(3.14159265358979323846);
+             l * std::sqrt(kPi);
     };
     double lo = 1e-6, hi = 5.0;
     for (int k = 0; k < 200; ++k) {

@@ -11,6 +11,7 @@
 #include "case/CaseReader.h"
 #include "case/Schema.h"
 #include "common/Error.h"
+#include "kernel/KernelConstants.h"
 #include "physics/surface/CalibrationFile.h"
 
 using namespace splat;
@@ -35,7 +36,7 @@ TEST(CaseReader, ReadsValuesAndConvertsDegrees) {
       "t.toml");
   EXPECT_EQ(c.dimension, 3);
   EXPECT_DOUBLE_EQ(c.droplet.diameter, 5e-5);
-  EXPECT_NEAR(c.droplet.impact_angle, M_PI / 6, 1e-15);
+  EXPECT_NEAR(c.droplet.impact_angle, kPi / 6, 1e-15);
   EXPECT_EQ(c.numerics.kernel, KernelType::WendlandC2);
   EXPECT_EQ(c.output.directory, "out/t");
 }
@@ -104,7 +105,7 @@ TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {
   const std::string text = resolvedCaseToml(a);
   const Case b = readCaseString(text, "resolved.toml");
   EXPECT_EQ(withoutComments(resolvedCaseToml(b)), withoutComments(text));
-  EXPECT_NEAR(b.droplet.impact_angle, M_PI / 4, 1e-12);
+  EXPECT_NEAR(b.droplet.impact_angle, kPi / 4, 1e-12);
   EXPECT_DOUBLE_EQ(b.material.conductivity_liquid, 2.32);
   ASSERT_EQ(b.fluid_boxes.size(), 1u);
   EXPECT_DOUBLE_EQ(b.fluid_boxes[0].max[2], 1e-4);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "case/Dimensionless.h"
+#include "kernel/KernelConstants.h"
 
 using namespace splat;
 
@@ -27,9 +28,9 @@ TEST(Dimensionless, CriticalAngleFollowsEq18NotTheStudysClaim) {
   Case c;
   c.material.surface_tension = 0.43;
   // Physics card item 1: cos(theta_c) = 0.2287 sigma^0.4 -> 80.6 degrees for sigma = 0.43 N/m.
-  EXPECT_NEAR(impactNumbers(c).critical_angle * 180 / M_PI, 80.6, 0.1);
+  EXPECT_NEAR(impactNumbers(c).critical_angle * 180 / kPi, 80.6, 0.1);
   c.material.surface_tension = 17.5;  // the sigma that 44 degrees would need
-  EXPECT_NEAR(impactNumbers(c).critical_angle * 180 / M_PI, 44.0, 0.5);
+  EXPECT_NEAR(impactNumbers(c).critical_angle * 180 / kPi, 44.0, 0.5);
   // At theta_c the Sommerfeld number is 58 (Eq. 17 boundary).
   c.droplet.impact_angle = impactNumbers(c).critical_angle;
   EXPECT_NEAR(impactNumbers(c).sommerfeld, 58.0, 1e-6);
@@ -37,7 +38,7 @@ TEST(Dimensionless, CriticalAngleFollowsEq18NotTheStudysClaim) {
 
 TEST(Dimensionless, NormalComponentOnly) {
   Case c;
-  c.droplet.impact_angle = M_PI / 3;  // cos = 0.5
+  c.droplet.impact_angle = kPi / 3;  // cos = 0.5
   const double re0 = 5890.0 * 60e-6 * 80.0 / 0.008;
   EXPECT_NEAR(impactNumbers(c).reynolds, 0.5 * re0, 1e-9);
   EXPECT_NEAR(impactNumbers(c).weber, 0.25 * 5890.0 * 60e-6 * 6400.0 / 0.45, 1e-6);

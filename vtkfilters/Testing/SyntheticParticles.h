@@ -5,12 +5,13 @@
 #include <cmath>
 #include <random>
 
+#include "metrics/Constants.h"
 #include "metrics/ParticleSet.h"
 
 namespace splat::testing {
 
 constexpr double kRho = 5890.0;  // YSZ density, kg/m^3
-constexpr double kPi = 3.14159265358979323846;
+using metrics::kPi;
 
 inline metrics::FrameInfo frameInfo(int dimension, double dx, double d) {
   metrics::FrameInfo info;

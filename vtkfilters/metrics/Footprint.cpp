@@ -5,13 +5,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "metrics/Constants.h"
 #include "metrics/OccupancyGrid.h"
 #include "metrics/SubstrateFrame.h"
 
 namespace splat::metrics {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Footprint footprint2D(const ParticleSet& set, const std::vector<std::size_t>& members,

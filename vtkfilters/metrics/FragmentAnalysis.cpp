@@ -6,12 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "metrics/Constants.h"
 #include "metrics/SubstrateFrame.h"
 
 namespace splat::metrics {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
 double equivalentDiameter(double volume, int dimension) {
   return dimension == 2 ? std::sqrt(4.0 * volume / kPi) : std::cbrt(6.0 * volume / kPi);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "case/Case.h"
+#include "kernel/KernelConstants.h"
 
 namespace splat {
 
@@ -60,7 +61,7 @@ class Schema {
   KeySpec<T>& angle(std::string path, std::function<double&(T&)> ref, std::string doc, double min_deg,
                     double max_deg) {
     auto& k = number(std::move(path), ref, "deg", std::move(doc), min_deg, max_deg);
-    k.scale = 3.14159265358979323846 / 180.0;
+    k.scale = kPi / 180.0;
     return k;
   }
   template <class I>
