@@ -140,7 +140,7 @@ class ContinuumSurfaceForce final : public PhysicsModel<D, K> {
 
   DtLimit dtLimit(const Context& ctx) const override {
     if (allFluidFrozen(ctx.particles)) return {"capillary", std::numeric_limits<double>::infinity()};
-    return {"capillary", coef_ * std::sqrt(rho0_ * h_ * h_ * h_ / (2.0 * kPi * sigma_))};
+    return {"capillary", capillaryDtLimit(coef_, rho0_, h_, sigma_)};
   }
 
  private:

@@ -70,7 +70,7 @@ class LennardJones final : public PhysicsModel<D, K> {
 
   DtLimit dtLimit(const Context& ctx) const override {
     if (!(st_.sigma > 0) || allFluidFrozen(ctx.particles)) return {"capillary", std::numeric_limits<double>::infinity()};
-    return {"capillary", coef_ * std::sqrt(rho0_ * h_ * h_ * h_ / (2.0 * kPi * st_.sigma))};
+    return {"capillary", capillaryDtLimit(coef_, rho0_, h_, st_.sigma)};
   }
 
  private:

@@ -4,10 +4,12 @@
 //    calibration when there is one, else from the continuum estimate, else unknown);
 //  - calibrated: material.surface_tension / C, C from physics.calibration_file (CalibrationFile.h)
 //    at the case's spacing, or, without a file, the model's continuum estimate where it has one.
+#include <cmath>
 #include <string>
 
 #include "case/Case.h"
 #include "common/Error.h"
+#include "kernel/KernelConstants.h"
 #include "particles/ParticleSet.h"
 #include "physics/surface/CalibrationFile.h"
 
@@ -25,6 +27,12 @@ bool allFluidFrozen(const ParticleSet<D>& ps) {
   for (std::size_t i = 0; i < ps.fluidCount(); ++i)
     if (!ps.frozen[i]) return false;
   return true;
+}
+
+/// The capillary time-step limit of every surface-tension model: dt <= C sqrt(rho0 h^3/(2 pi sigma)),
+/// C = time.capillary_coefficient.
+inline double capillaryDtLimit(double coefficient, double rho0, double h, double sigma) {
+  return coefficient * std::sqrt(rho0 * h * h * h / (2.0 * kPi * sigma));
 }
 
 /// continuum_C: sigma per unit strength from theory (0 when the model has none).
