@@ -9,8 +9,6 @@ class OutputSchedule {
   OutputSchedule(double interval, double end) : interval_(interval), end_(end) {}
   /// The physical time of output number k (k = 0 is the initial frame); the last one is `end`.
   double timeOf(long k) const { return std::fmin(static_cast<double>(k) * interval_, end_); }
-  /// The next output time after output k has been written.
-  double next(long k) const { return timeOf(k + 1); }
   /// Number of outputs including t = 0 and t = end.
   long count() const {
     const long n = static_cast<long>(std::ceil(end_ / interval_ - 1e-9));

@@ -16,12 +16,11 @@ class CubicSpline {
   static constexpr double sigma() { return D == 2 ? 10.0 / (7.0 * kPi) : 1.0 / kPi; }
 
   explicit CubicSpline(double h)
-      : h_(h), inv_h_(1.0 / h), support_(2.0 * h), support2_(4.0 * h * h),
+      : h_(h), inv_h_(1.0 / h), support_(2.0 * h),
         w0_(sigma() / ipow<D>(h)), g0_(sigma() / ipow<D + 2>(h)) {}
 
   double h() const { return h_; }
   double support() const { return support_; }
-  double support2() const { return support2_; }
 
   /// Kernel value at distance r.
   double W(double r) const {
@@ -45,7 +44,7 @@ class CubicSpline {
   }
 
  private:
-  double h_, inv_h_, support_, support2_;
+  double h_, inv_h_, support_;
   double w0_;  ///< sigma/h^D
   double g0_;  ///< sigma/h^(D+2)
 };

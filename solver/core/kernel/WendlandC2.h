@@ -12,12 +12,11 @@ class WendlandC2 {
   static constexpr double sigma() { return D == 2 ? 7.0 / (4.0 * kPi) : 21.0 / (16.0 * kPi); }
 
   explicit WendlandC2(double h)
-      : h_(h), inv_h_(1.0 / h), support_(2.0 * h), support2_(4.0 * h * h),
+      : h_(h), inv_h_(1.0 / h), support_(2.0 * h),
         w0_(sigma() / ipow<D>(h)), g0_(-5.0 * sigma() / ipow<D + 2>(h)) {}
 
   double h() const { return h_; }
   double support() const { return support_; }
-  double support2() const { return support2_; }
 
   double W(double r) const {
     const double q = r * inv_h_;
@@ -35,7 +34,7 @@ class WendlandC2 {
   }
 
  private:
-  double h_, inv_h_, support_, support2_;
+  double h_, inv_h_, support_;
   double w0_, g0_;
 };
 

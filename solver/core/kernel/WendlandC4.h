@@ -13,12 +13,11 @@ class WendlandC4 {
   static constexpr double sigma() { return D == 2 ? 9.0 / (4.0 * kPi) : 495.0 / (256.0 * kPi); }
 
   explicit WendlandC4(double h)
-      : h_(h), inv_h_(1.0 / h), support_(2.0 * h), support2_(4.0 * h * h),
+      : h_(h), inv_h_(1.0 / h), support_(2.0 * h),
         w0_(sigma() / ipow<D>(h)), g0_(-7.0 / 3.0 * sigma() / ipow<D + 2>(h)) {}
 
   double h() const { return h_; }
   double support() const { return support_; }
-  double support2() const { return support2_; }
 
   double W(double r) const {
     const double q = r * inv_h_;
@@ -37,7 +36,7 @@ class WendlandC4 {
   }
 
  private:
-  double h_, inv_h_, support_, support2_;
+  double h_, inv_h_, support_;
   double w0_, g0_;
 };
 

@@ -34,8 +34,6 @@ class CellGrid {
   }
   bool periodic(int axis) const { return periodic_[axis]; }
   bool anyPeriodic() const { return any_periodic_; }
-  double periodLength(int axis) const { return period_len_[axis]; }
-  double periodLow(int axis) const { return period_lo_[axis]; }
   double support() const { return support_; }
 
   /// Wraps a position into the periodic box.

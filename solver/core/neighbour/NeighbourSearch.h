@@ -106,7 +106,6 @@ class NeighbourSearch {
 
   int count(std::size_t i) const { return count_[i]; }
   const std::uint32_t* neighbours(std::size_t i) const { return &list_[i * stride_]; }
-  int stride() const { return stride_; }
   /// Ordered pairs stored (sum of list lengths).
   double pairCount(std::size_t first, std::size_t last) const {
     double s = 0;

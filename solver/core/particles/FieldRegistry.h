@@ -3,10 +3,10 @@
 // Each field is one contiguous array; every field is permuted with the particles on a re-sort,
 // and exported fields are written into frames by name.
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "common/Error.h"
 #include "particles/ArrayType.h"
 
 namespace splat {

@@ -39,7 +39,6 @@ class ParticleSet {
   std::size_t size() const { return x.size(); }
   std::size_t fluidCount() const { return fluid_count_; }
   std::size_t wallCount() const { return size() - fluid_count_; }
-  ParticleKind kind(std::size_t i) const { return i < fluid_count_ ? ParticleKind::Fluid : ParticleKind::Wall; }
 
   /// Appends one particle; all fluid particles must be added before any wall particle.
   void add(ParticleKind k, const Vec& pos, const Vec& vel, double mass, double density, double viscosity) {

@@ -13,7 +13,6 @@ struct HydroSettings {
   double delta = 0.0;              ///< delta-SPH coefficient (continuity only)
   double av_alpha = 0.0, av_beta = 0.0;  ///< Monaghan artificial viscosity
   double artificial_stress = 0.0;  ///< epsilon of Monaghan (2000)
-  double stress_exponent = 4.0;    ///< n of f_ij^n
   double dx = 0.0;
   VecD<D> gravity = VecD<D>::Zero();  ///< internal axes
 };

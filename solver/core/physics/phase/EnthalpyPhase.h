@@ -49,9 +49,6 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
         eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled),
         half_(substrateHalfExtent(c)), top_(c.physics.ejecta_height_ratio * c.droplet.diameter) {}
 
-  /// Time at which the quiescent splat was frozen (negative: not yet).
-  double frozenSince() const { return frozen_at_; }
-
   bool hydrodynamicsStopped(const Context& ctx) const override {
     if (!heat_) return false;  // without a thermal limit there would be no dt at all
     if (frozen_at_ >= 0) return true;

@@ -60,11 +60,6 @@ class EnthalpyRule {
 
   double solidusEnergy() const { return u_solidus_; }
   double liquidusEnergy() const { return u_liquidus_; }
-  double meltingTemperature() const { return tm_; }
-  double latentHeat() const { return latent_ ? L_ : 0.0; }
-  bool hasLatentHeat() const { return latent_; }
-  double solidSpecificHeat() const { return cs_; }
-  double liquidSpecificHeat() const { return cl_; }
 
  private:
   double cs_, cl_, tm_, L_;

@@ -29,7 +29,6 @@ class LennardJones final : public PhysicsModel<D, K> {
         st_(resolveSurfaceStrength(c, 0.0)) {}
 
   std::string name() const override { return "surface/lennard_jones"; }
-  const SurfaceStrength& strength() const { return st_; }
 
   void addForces(Context& ctx) override {
     auto& ps = ctx.particles;

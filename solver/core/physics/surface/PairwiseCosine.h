@@ -28,7 +28,6 @@ class PairwiseCosine final : public PhysicsModel<D, K> {
   }
 
   std::string name() const override { return "surface/pairwise_cosine"; }
-  const SurfaceStrength& strength() const { return st_; }
 
   void addForces(Context& ctx) override {
     auto& ps = ctx.particles;
