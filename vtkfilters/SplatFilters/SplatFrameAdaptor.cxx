@@ -23,7 +23,7 @@ namespace splat::vtkadapt {
 namespace {
 
 using metrics::FrameInfo;
-using metrics::ParticleSet;
+using metrics::FrameDroplets;
 
 bool parallel(vtkMultiProcessController* c) { return c && c->GetNumberOfProcesses() > 1; }
 
@@ -117,8 +117,8 @@ std::vector<char> dropletMask(vtkPointSet* data) {
   return mask;
 }
 
-ParticleSet extractDroplets(vtkPointSet* data, const FrameInfo& info) {
-  ParticleSet set;
+FrameDroplets extractDroplets(vtkPointSet* data, const FrameInfo& info) {
+  FrameDroplets set;
   set.info = info;
   if (!data || data->GetNumberOfPoints() == 0) return set;
   const auto mass = vtk::DataArrayValueRange<1>(requiredArray(data, "Mass"));
@@ -139,7 +139,8 @@ ParticleSet extractDroplets(vtkPointSet* data, const FrameInfo& info) {
   return set;
 }
 
-ParticleSet gatherParticles(const ParticleSet& local, vtkMultiProcessController* controller, std::size_t* offset) {
+FrameDroplets gatherParticles(const FrameDroplets& local, vtkMultiProcessController* controller,
+                              std::size_t* offset) {
   if (offset) *offset = 0;
   if (!parallel(controller)) return local;
   const int n = controller->GetNumberOfProcesses();
@@ -148,7 +149,7 @@ ParticleSet gatherParticles(const ParticleSet& local, vtkMultiProcessController*
   controller->AllGather(&mine, counts.data(), 1);
   if (offset)
     for (int r = 0; r < controller->GetLocalProcessId(); ++r) *offset += static_cast<std::size_t>(counts[r]);
-  ParticleSet all;
+  FrameDroplets all;
   all.info = local.info;
   all.position = gatherv(controller, local.position, 3, counts);
   all.mass = gatherv(controller, local.mass, 1, counts);
@@ -160,7 +161,7 @@ ParticleSet gatherParticles(const ParticleSet& local, vtkMultiProcessController*
   return all;
 }
 
-std::vector<int> clusterLabels(const ParticleSet& set, double linkLength) {
+std::vector<int> clusterLabels(const FrameDroplets& set, double linkLength) {
   std::vector<int> labels(set.size(), 0);
   if (set.size() == 0) return labels;
   vtkNew<vtkPoints> pts;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "metrics/FrameDroplets.h"
 #include "metrics/FrontGeometry.h"
-#include "metrics/ParticleSet.h"
 
 class vtkDataObject;
 class vtkImageData;
@@ -30,18 +30,18 @@ metrics::FrameInfo readFrameInfo(vtkDataObject* data, vtkMultiProcessController*
 
 /// The droplet particles (Kind == 0, every particle if Kind is absent) of this rank's piece.
 /// Mass, Density, LiquidFraction and Phase are required (FrameError names the missing one).
-metrics::ParticleSet extractDroplets(vtkPointSet* data, const metrics::FrameInfo& info);
+metrics::FrameDroplets extractDroplets(vtkPointSet* data, const metrics::FrameInfo& info);
 
 /// Droplet flags of the input points (Kind == 0) in input order.
 std::vector<char> dropletMask(vtkPointSet* data);
 
 /// Every rank's droplets concatenated in rank order, on every rank; `offset` receives the index
 /// of this rank's first particle in the result.
-metrics::ParticleSet gatherParticles(const metrics::ParticleSet& local, vtkMultiProcessController* controller,
-                                     std::size_t* offset);
+metrics::FrameDroplets gatherParticles(const metrics::FrameDroplets& local,
+                                       vtkMultiProcessController* controller, std::size_t* offset);
 
 /// Cluster labels (0..K-1) by vtkEuclideanClusterExtraction with the given link length.
-std::vector<int> clusterLabels(const metrics::ParticleSet& set, double linkLength);
+std::vector<int> clusterLabels(const metrics::FrameDroplets& set, double linkLength);
 
 struct PhaseFrontResult {
   metrics::HeightStats heights;  ///< front height above the substrate
@@ -60,7 +60,7 @@ struct PhaseFrontOptions {
 /// SPH interpolation (vtkSPHInterpolator, cubic kernel) of LiquidFraction onto a grid, summed over
 /// the ranks before normalising, then contoured at `level` (vtkContourFilter) and clipped to
 /// where the Shepard sum reaches `shepardThreshold` (so the free surface gives no front).
-PhaseFrontResult computePhaseFront(const metrics::ParticleSet& local, vtkMultiProcessController* controller,
+PhaseFrontResult computePhaseFront(const metrics::FrameDroplets& local, vtkMultiProcessController* controller,
                                    const PhaseFrontOptions& options);
 
 /// Number of processes of the controller (1 for nullptr).

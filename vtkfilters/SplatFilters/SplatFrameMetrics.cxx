@@ -9,8 +9,8 @@ metrics::MetricsRow computeFrameMetrics(vtkDataObject* data, vtkMultiProcessCont
   vtkPointSet* points = vtkPointSet::SafeDownCast(data);
   if (!points) throw FrameError("input is not a point set (expected a SplatSPH .vtp frame)");
   const metrics::FrameInfo info = readFrameInfo(points, controller);
-  const metrics::ParticleSet local = extractDroplets(points, info);
-  const metrics::ParticleSet all = gatherParticles(local, controller, nullptr);
+  const metrics::FrameDroplets local = extractDroplets(points, info);
+  const metrics::FrameDroplets all = gatherParticles(local, controller, nullptr);
   const std::vector<int> labels = clusterLabels(all, linkLengthFor(info, options.linkLength));
   metrics::HeightStats front = metrics::heightStats({});
   if (options.computeFront) front = computePhaseFront(local, controller, options.front).heights;

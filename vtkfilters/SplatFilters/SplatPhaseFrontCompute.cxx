@@ -24,7 +24,7 @@
 namespace splat::vtkadapt {
 namespace {
 
-using metrics::ParticleSet;
+using metrics::FrameDroplets;
 
 vtkNew<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& values) {
   vtkNew<vtkDoubleArray> a;
@@ -35,7 +35,7 @@ vtkNew<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& 
 }
 
 // Global bounds of the droplet particles; false when no rank has a particle.
-bool globalBounds(const ParticleSet& local, vtkMultiProcessController* c, std::array<double, 6>& b) {
+bool globalBounds(const FrameDroplets& local, vtkMultiProcessController* c, std::array<double, 6>& b) {
   // min of (x, y, z, -x, -y, -z)
   double m[6];
   std::fill(m, m + 6, std::numeric_limits<double>::max());
@@ -55,7 +55,7 @@ bool globalBounds(const ParticleSet& local, vtkMultiProcessController* c, std::a
 }
 
 // Unnormalised sums sum(V W f) and sum(V W) of this rank's particles on the grid points.
-void localSums(const ParticleSet& local, vtkImageData* grid, double h, int dimension,
+void localSums(const FrameDroplets& local, vtkImageData* grid, double h, int dimension,
                std::vector<double>& weighted, std::vector<double>& shepard) {
   const auto n = static_cast<std::size_t>(grid->GetNumberOfPoints());
   weighted.assign(n, 0.0);
@@ -103,7 +103,7 @@ void localSums(const ParticleSet& local, vtkImageData* grid, double h, int dimen
 
 }  // namespace
 
-PhaseFrontResult computePhaseFront(const ParticleSet& local, vtkMultiProcessController* controller,
+PhaseFrontResult computePhaseFront(const FrameDroplets& local, vtkMultiProcessController* controller,
                                    const PhaseFrontOptions& options) {
   PhaseFrontResult result;
   result.heights = metrics::heightStats({});

@@ -100,8 +100,8 @@ int vtkSplatCrossSection::RequestData(
     namespace va = splat::vtkadapt;
     namespace sm = splat::metrics;
     const sm::FrameInfo info = va::readFrameInfo(input, this->Controller);
-    const sm::ParticleSet local = va::extractDroplets(input, info);
-    const sm::ParticleSet all = va::gatherParticles(local, this->Controller, nullptr);
+    const sm::FrameDroplets local = va::extractDroplets(input, info);
+    const sm::FrameDroplets all = va::gatherParticles(local, this->Controller, nullptr);
     const sm::SubstrateFrame frame(info);
 
     sm::SectionPlane plane{ { this->Origin[0], this->Origin[1], this->Origin[2] },

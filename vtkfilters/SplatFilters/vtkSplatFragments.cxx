@@ -67,9 +67,9 @@ int vtkSplatFragments::RequestData(
   {
     namespace va = splat::vtkadapt;
     const splat::metrics::FrameInfo info = va::readFrameInfo(input, this->Controller);
-    const splat::metrics::ParticleSet local = va::extractDroplets(input, info);
+    const splat::metrics::FrameDroplets local = va::extractDroplets(input, info);
     std::size_t offset = 0;
-    const splat::metrics::ParticleSet all = va::gatherParticles(local, this->Controller, &offset);
+    const splat::metrics::FrameDroplets all = va::gatherParticles(local, this->Controller, &offset);
     const std::vector<int> labels = va::clusterLabels(all, va::linkLengthFor(info, this->LinkLength));
     splat::metrics::FragmentOptions options;
     options.contactHeight = this->ContactHeight;

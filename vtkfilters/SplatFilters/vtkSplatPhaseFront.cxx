@@ -61,7 +61,7 @@ int vtkSplatPhaseFront::RequestData(
   {
     namespace va = splat::vtkadapt;
     const splat::metrics::FrameInfo info = va::readFrameInfo(input, this->Controller);
-    const splat::metrics::ParticleSet local = va::extractDroplets(input, info);
+    const splat::metrics::FrameDroplets local = va::extractDroplets(input, info);
     va::PhaseFrontOptions options;
     options.level = this->LiquidFractionLevel;
     options.gridSpacing = this->GridSpacing;

@@ -12,7 +12,7 @@ namespace {
 
 TEST(CrossSection, SphericalCapThicknessProfileWithinOneSpacing) {
   const double dx = 1e-6, R = 20 * dx, z0 = 8 * dx;  // cap height 12 dx, foot radius sqrt(R^2 - z0^2)
-  ParticleSet s;
+  FrameDroplets s;
   s.info = splat::testing::frameInfo(3, dx, 20e-6);
   splat::testing::addSphericalCap(s, R, z0);
   const SubstrateFrame frame(s.info);
@@ -32,7 +32,7 @@ TEST(CrossSection, SphericalCapThicknessProfileWithinOneSpacing) {
 }
 
 TEST(CrossSection, SectionsFollowTheImpactDirection) {
-  ParticleSet s;
+  FrameDroplets s;
   s.info = splat::testing::frameInfo(3, 1e-6, 20e-6);
   const SubstrateFrame frame(s.info);
   const SectionPlane xx = sectionXX(frame, {1.0, 2.0, 3.0});

@@ -15,7 +15,7 @@ using splat::testing::addBlock;
 using splat::testing::addEllipse;
 using splat::testing::frameInfo;
 
-std::vector<std::size_t> all(const ParticleSet& s) {
+std::vector<std::size_t> all(const FrameDroplets& s) {
   std::vector<std::size_t> v(s.size());
   std::iota(v.begin(), v.end(), 0);
   return v;
@@ -23,7 +23,7 @@ std::vector<std::size_t> all(const ParticleSet& s) {
 
 TEST(Footprint, FilledDiskGivesFlatteningRatioWithin2Percent) {
   const double dx = 1e-6, d = 20e-6, R = 15 * dx;  // D = 30 dx, xi = 1.5
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, dx, d);
   addEllipse(s, R, R, 0.0, 3);
   const std::vector<int> labels(s.size(), 0);
@@ -41,7 +41,7 @@ class EllipseOrientation : public ::testing::TestWithParam<double> {};
 
 TEST_P(EllipseOrientation, AspectRatioAndDiameterWithin2Percent) {
   const double dx = 1e-6, a = 30 * dx, b = 18 * dx, angle = GetParam();  // b of 18 cells: digitisation < 1 %
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, dx, 20e-6);
   addEllipse(s, a, b, angle, 2, 3.3 * dx, -2.1 * dx);
   const Footprint f = computeFootprint(s, all(s), FootprintOptions{});
@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(Angles, EllipseOrientation, ::testing::Values(0.0, 30.0
 TEST(Footprint, JitteredSingleLayerDiskIsClosedToItsArea) {
   // Particles one spacing apart leave empty cells; closing and hole filling recover the disk.
   const double dx = 1e-6, R = 16 * dx;
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, dx, 20e-6);
   addEllipse(s, R, R, 0.0, 1);
   splat::testing::jitterXY(s, 0.3 * dx, 7);
@@ -74,7 +74,7 @@ TEST(Footprint, JitteredSingleLayerDiskIsClosedToItsArea) {
 
 TEST(Footprint, TwoDimensionalFootprintIsItsLength) {
   const double dx = 2e-6;
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(2, dx, 40e-6);
   addBlock(s, {-10 * dx, 0.0, 0.5 * dx}, 40, 1, 4);  // 40 columns, 4 rows in the x-z plane
   const Footprint f = computeFootprint(s, all(s), FootprintOptions{});
@@ -88,10 +88,10 @@ TEST(Footprint, TwoDimensionalFootprintIsItsLength) {
 TEST(Footprint, InclinedSubstrateUsesItsOwnAxes) {
   // The same disk on a substrate tilted about y by 30 deg: same D, thickness measured along n.
   const double dx = 1e-6, R = 12 * dx, t = 30.0 * splat::testing::kPi / 180.0;
-  ParticleSet flat;
+  FrameDroplets flat;
   flat.info = frameInfo(3, dx, 20e-6);
   addEllipse(flat, R, R, 0.0, 2);
-  ParticleSet tilted = flat;
+  FrameDroplets tilted = flat;
   tilted.info.substrateNormal = {std::sin(t), 0.0, std::cos(t)};
   for (std::size_t i = 0; i < tilted.size(); ++i) {
     const double x = flat.position[3 * i], z = flat.position[3 * i + 2];

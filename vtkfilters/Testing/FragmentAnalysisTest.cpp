@@ -14,8 +14,8 @@ using splat::testing::addBlock;
 using splat::testing::frameInfo;
 
 // A 10x10x10 splat on the substrate (label 0) and a detached n-particle column above (label 1).
-ParticleSet splatWithFragment(int fragmentParticles, std::vector<int>& labels) {
-  ParticleSet s;
+FrameDroplets splatWithFragment(int fragmentParticles, std::vector<int>& labels) {
+  FrameDroplets s;
   s.info = frameInfo(3, 1e-6, 20e-6);
   addBlock(s, {0.0, 0.0, 0.5e-6}, 10, 10, 10);
   labels.assign(s.size(), 0);
@@ -26,7 +26,7 @@ ParticleSet splatWithFragment(int fragmentParticles, std::vector<int>& labels) {
 
 TEST(FragmentAnalysis, DetachedClusterIsOneFragmentWithItsMassFraction) {
   std::vector<int> labels;
-  const ParticleSet s = splatWithFragment(20, labels);
+  const FrameDroplets s = splatWithFragment(20, labels);
   const FragmentResult r = analyzeFragments(s, labels, FragmentOptions{});
   EXPECT_EQ(r.mainLabel, 0);
   EXPECT_TRUE(r.mainTouchesSubstrate);
@@ -41,7 +41,7 @@ TEST(FragmentAnalysis, DetachedClusterIsOneFragmentWithItsMassFraction) {
 
 TEST(FragmentAnalysis, SplashVerdictFlipsAtTheThreshold) {
   std::vector<int> labels;
-  const ParticleSet s = splatWithFragment(20, labels);
+  const FrameDroplets s = splatWithFragment(20, labels);
   const double f = 20.0 / 1020.0;
   FragmentOptions o;
   o.splashThreshold = f * 0.99;
@@ -52,7 +52,7 @@ TEST(FragmentAnalysis, SplashVerdictFlipsAtTheThreshold) {
 
 TEST(FragmentAnalysis, ClustersBelowTheSizeLimitAreDebris) {
   std::vector<int> labels;
-  const ParticleSet s = splatWithFragment(4, labels);
+  const FrameDroplets s = splatWithFragment(4, labels);
   const FragmentResult r = analyzeFragments(s, labels, FragmentOptions{});
   EXPECT_EQ(r.ejecta, 0);
   EXPECT_DOUBLE_EQ(r.ejectedMassFraction, 0.0);
@@ -65,7 +65,7 @@ TEST(FragmentAnalysis, ClustersBelowTheSizeLimitAreDebris) {
 }
 
 TEST(FragmentAnalysis, MainSplatIsTheLargestClusterTouchingTheSubstrate) {
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, 1e-6, 20e-6);
   addBlock(s, {0.0, 0.0, 0.5e-6}, 5, 5, 2);     // 50 on the substrate
   std::vector<int> labels(s.size(), 0);
@@ -78,7 +78,7 @@ TEST(FragmentAnalysis, MainSplatIsTheLargestClusterTouchingTheSubstrate) {
 }
 
 TEST(FragmentAnalysis, BeforeImpactTheDropletItselfIsTheMainCluster) {
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, 1e-6, 20e-6);
   addBlock(s, {0.0, 0.0, 10e-6}, 4, 4, 4);
   const FragmentResult r = analyzeFragments(s, std::vector<int>(s.size(), 0), FragmentOptions{});
@@ -88,14 +88,14 @@ TEST(FragmentAnalysis, BeforeImpactTheDropletItselfIsTheMainCluster) {
 }
 
 TEST(FragmentAnalysis, RejectsLabelsOfTheWrongLength) {
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, 1e-6, 20e-6);
   addBlock(s, {0.0, 0.0, 0.5e-6}, 2, 2, 2);
   EXPECT_THROW(analyzeFragments(s, std::vector<int>(3, 0), FragmentOptions{}), std::invalid_argument);
 }
 
 TEST(PhaseFractions, MassWeightedByPhase) {
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, 1e-6, 20e-6);
   s.add({0, 0, 0}, 1.0, 1.0, 0.0, 0);
   s.add({0, 0, 0}, 2.0, 1.0, 0.5, 1);

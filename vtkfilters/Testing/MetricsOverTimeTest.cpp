@@ -34,7 +34,7 @@ fs::path writeSeries(const std::string& name) {
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
   for (int f = 0; f < 3; ++f) {
-    splat::metrics::ParticleSet s;
+    splat::metrics::FrameDroplets s;
     s.info = frameInfo(3, dx, 20 * dx);
     s.info.time = 99.0;  // the .pvd time wins over the field data
     s.info.step = 100 * f;
@@ -87,7 +87,7 @@ TEST(SplatMetricsOverTime, OneRowPerStepWithExactTimesAndSpreadingSpeed) {
 // solver marked it Ejected (frozen ejecta that ran off the substrate's end).
 TEST(SplatMetrics, DepositLeavesOutParticlesMarkedEjected) {
   for (int marked : {0, 1}) {
-    splat::metrics::ParticleSet s;
+    splat::metrics::FrameDroplets s;
     s.info = frameInfo(3, dx, 20 * dx);
     addEllipse(s, 10 * dx, 10 * dx, 0.0, 2, 0.0, 0.0, 0);  // solid splat, two rows on the substrate
     const std::size_t splat = s.size();

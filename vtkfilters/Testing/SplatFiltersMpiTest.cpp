@@ -18,15 +18,15 @@
 namespace {
 
 using namespace splat::testing;
-using splat::metrics::ParticleSet;
+using splat::metrics::FrameDroplets;
 
 vtkMPIController* gController = nullptr;  // set in main, owned there
 constexpr double dx = 1e-6;
 
 // A disk splat (solid bottom layer, two liquid layers), split at x = 0 between the ranks, and
 // a detached cluster that lies wholly on rank 1.
-ParticleSet splat3D() {
-  ParticleSet s;
+FrameDroplets splat3D() {
+  FrameDroplets s;
   s.info = frameInfo(3, dx, 20 * dx);
   addEllipse(s, 14 * dx, 11 * dx, 20.0, 1, 0.0, 0.0, 0);
   const std::size_t solid = s.size();
@@ -36,7 +36,7 @@ ParticleSet splat3D() {
   return s;
 }
 
-vtkSmartPointer<vtkPolyData> piece(const ParticleSet& s) {
+vtkSmartPointer<vtkPolyData> piece(const FrameDroplets& s) {
   const int rank = gController->GetLocalProcessId();
   return makeFrame(s, true, [&](std::size_t i) {
     if (i < s.size()) return (s.point(i)[0] < 0.0) == (rank == 0);
@@ -53,14 +53,14 @@ void expectSameValue(double serial, double parallel, const std::string& what) {
 }
 
 TEST(SplatFiltersMpi, PiecesReallyAreSplit) {
-  const ParticleSet s = splat3D();
+  const FrameDroplets s = splat3D();
   const vtkIdType mine = piece(s)->GetNumberOfPoints(), whole = makeFrame(s)->GetNumberOfPoints();
   EXPECT_GT(mine, whole / 4);
   EXPECT_LT(mine, 3 * whole / 4);
 }
 
 TEST(SplatFiltersMpi, MetricsEqualTheSerialOnes) {
-  const ParticleSet s = splat3D();
+  const FrameDroplets s = splat3D();
   vtkNew<vtkSplatMetrics> serial;
   serial->SetController(nullptr);
   serial->SetInputData(makeFrame(s));
@@ -88,7 +88,7 @@ TEST(SplatFiltersMpi, MetricsEqualTheSerialOnes) {
 }
 
 TEST(SplatFiltersMpi, FragmentsEqualTheSerialOnes) {
-  const ParticleSet s = splat3D();
+  const FrameDroplets s = splat3D();
   vtkNew<vtkSplatFragments> serial;
   serial->SetController(nullptr);
   serial->SetInputData(makeFrame(s));
@@ -119,7 +119,7 @@ TEST(SplatFiltersMpi, FragmentsEqualTheSerialOnes) {
 }
 
 TEST(SplatFiltersMpi, PhaseFrontAndSectionEqualTheSerialOnes) {
-  const ParticleSet s = splat3D();
+  const FrameDroplets s = splat3D();
   vtkNew<vtkSplatPhaseFront> serial;
   serial->SetController(nullptr);
   serial->SetInputData(makeFrame(s));

@@ -16,13 +16,13 @@
 namespace {
 
 using namespace splat::testing;
-using splat::metrics::ParticleSet;
+using splat::metrics::FrameDroplets;
 
 constexpr double dx = 1e-6;
 
 // A disk splat of radius 15 dx, 3 layers, plus a detached 3x3x3 cluster above its rim.
-ParticleSet diskWithFragment(std::size_t* fragmentParticles = nullptr) {
-  ParticleSet s;
+FrameDroplets diskWithFragment(std::size_t* fragmentParticles = nullptr) {
+  FrameDroplets s;
   s.info = frameInfo(3, dx, 20 * dx);
   addEllipse(s, 15 * dx, 15 * dx, 0.0, 3);
   const std::size_t before = s.size();
@@ -33,7 +33,7 @@ ParticleSet diskWithFragment(std::size_t* fragmentParticles = nullptr) {
 
 TEST(SplatMetrics, DiskWithFragment3D) {
   std::size_t nf = 0;
-  const ParticleSet s = diskWithFragment(&nf);
+  const FrameDroplets s = diskWithFragment(&nf);
   vtkNew<vtkSplatMetrics> f;
   f->SetController(nullptr);
   f->SetInputData(makeFrame(s));
@@ -54,7 +54,7 @@ TEST(SplatMetrics, DiskWithFragment3D) {
 }
 
 TEST(SplatMetrics, StripIn2DHasItsLengthAsDiameter) {
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(2, dx, 20 * dx);
   addBlock(s, {-15 * dx, 0.0, 0.5 * dx}, 40, 1, 4);
   vtkNew<vtkSplatMetrics> f;
@@ -71,7 +71,7 @@ TEST(SplatMetrics, StripIn2DHasItsLengthAsDiameter) {
 
 TEST(SplatFragments, OneFragmentAndTheVerdictFlipsAtTheThreshold) {
   std::size_t nf = 0;
-  const ParticleSet s = diskWithFragment(&nf);
+  const FrameDroplets s = diskWithFragment(&nf);
   const double fraction = double(nf) / double(s.size());
   vtkNew<vtkSplatFragments> f;
   f->SetController(nullptr);
@@ -100,8 +100,8 @@ TEST(SplatFragments, OneFragmentAndTheVerdictFlipsAtTheThreshold) {
 }
 
 // Solid slab (6 layers) under a liquid slab (6 layers): the front is the plane z = 6 dx.
-ParticleSet solidUnderLiquid(int dimension) {
-  ParticleSet s;
+FrameDroplets solidUnderLiquid(int dimension) {
+  FrameDroplets s;
   s.info = frameInfo(dimension, dx, 20 * dx);
   const int ny = dimension == 2 ? 1 : 16;
   addBlock(s, {0.0, 0.0, 0.5 * dx}, 24, ny, 6, 0.0, 0);
@@ -142,7 +142,7 @@ INSTANTIATE_TEST_SUITE_P(Dimensions, PhaseFront, ::testing::Values(2, 3));
 
 TEST(SplatCrossSection, SphericalCapProfileWithinOneSpacing) {
   const double R = 20 * dx, z0 = 8 * dx;
-  ParticleSet s;
+  FrameDroplets s;
   s.info = frameInfo(3, dx, 20 * dx);
   addSphericalCap(s, R, z0);
   for (int mode : {vtkSplatCrossSection::SECTION_XX, vtkSplatCrossSection::SECTION_YY}) {
@@ -173,7 +173,7 @@ TEST(SplatCrossSection, SphericalCapProfileWithinOneSpacing) {
 }
 
 TEST(SplatMetrics, MissingArrayIsAnError) {
-  const ParticleSet s = diskWithFragment();
+  const FrameDroplets s = diskWithFragment();
   vtkSmartPointer<vtkPolyData> frame = makeFrame(s);
   frame->GetPointData()->RemoveArray("Mass");
   vtkNew<vtkSplatMetrics> f;

@@ -32,7 +32,7 @@ inline void addField(vtkFieldData* fd, const char* name, std::initializer_list<d
 /// bounding box at z = -dx/2 (they must be ignored by every filter). `keep(i)` selects the
 /// droplet particles to include (for splitting across ranks).
 template <typename Keep>
-vtkSmartPointer<vtkPolyData> makeFrame(const metrics::ParticleSet& s, bool substrateLayer, Keep keep) {
+vtkSmartPointer<vtkPolyData> makeFrame(const metrics::FrameDroplets& s, bool substrateLayer, Keep keep) {
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   auto vel = vtkSmartPointer<vtkDoubleArray>::New();
@@ -113,7 +113,7 @@ vtkSmartPointer<vtkPolyData> makeFrame(const metrics::ParticleSet& s, bool subst
   return frame;
 }
 
-inline vtkSmartPointer<vtkPolyData> makeFrame(const metrics::ParticleSet& s, bool substrateLayer = true) {
+inline vtkSmartPointer<vtkPolyData> makeFrame(const metrics::FrameDroplets& s, bool substrateLayer = true) {
   return makeFrame(s, substrateLayer, [](std::size_t) { return true; });
 }
 

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "metrics/Constants.h"
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 
 namespace splat::testing {
 
@@ -28,8 +28,8 @@ inline double particleMass(const metrics::FrameInfo& info) {
 
 /// Lattice particles (i dx + cx, j dx + cy, (k + 1/2) dx) inside the ellipse with semi-axes a, b
 /// rotated by angleDeg from x, `layers` high. Liquid unless `phase` says otherwise.
-inline void addEllipse(metrics::ParticleSet& s, double a, double b, double angleDeg, int layers, double cx = 0.0,
-                       double cy = 0.0, int phase = 2) {
+inline void addEllipse(metrics::FrameDroplets& s, double a, double b, double angleDeg, int layers,
+                       double cx = 0.0, double cy = 0.0, int phase = 2) {
   const double dx = s.info.spacing, c = std::cos(angleDeg * kPi / 180.0), sn = std::sin(angleDeg * kPi / 180.0);
   const int n = static_cast<int>(std::ceil(std::max(a, b) / dx)) + 1;
   for (int k = 0; k < layers; ++k)
@@ -43,7 +43,7 @@ inline void addEllipse(metrics::ParticleSet& s, double a, double b, double angle
 }
 
 /// A box of nx x ny x nz lattice particles with its first particle at `corner`.
-inline void addBlock(metrics::ParticleSet& s, const std::array<double, 3>& corner, int nx, int ny, int nz,
+inline void addBlock(metrics::FrameDroplets& s, const std::array<double, 3>& corner, int nx, int ny, int nz,
                      double lf = 1.0, int phase = 2) {
   const double dx = s.info.spacing;
   for (int k = 0; k < nz; ++k)
@@ -53,7 +53,7 @@ inline void addBlock(metrics::ParticleSet& s, const std::array<double, 3>& corne
 }
 
 /// The part z >= 0 of a sphere of radius R centred at (0, 0, -z0), on the lattice of addEllipse.
-inline void addSphericalCap(metrics::ParticleSet& s, double R, double z0) {
+inline void addSphericalCap(metrics::FrameDroplets& s, double R, double z0) {
   const double dx = s.info.spacing;
   const int n = static_cast<int>(std::ceil(R / dx)) + 1;
   for (int k = 0; (k + 0.5) * dx <= R - z0; ++k)
@@ -65,7 +65,7 @@ inline void addSphericalCap(metrics::ParticleSet& s, double R, double z0) {
 }
 
 /// Moves every particle by a uniform random offset in [-amp, amp] along x and y (fixed seed).
-inline void jitterXY(metrics::ParticleSet& s, double amp, unsigned seed) {
+inline void jitterXY(metrics::FrameDroplets& s, double amp, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-amp, amp);
   for (std::size_t i = 0; i < s.size(); ++i) {

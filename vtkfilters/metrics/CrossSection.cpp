@@ -15,7 +15,7 @@ SectionPlane sectionYY(const SubstrateFrame& frame, const Vec3& centroid) {
   return {centroid, frame.t1()};
 }
 
-SectionProfile computeSection(const ParticleSet& set, const SectionPlane& plane, double halfWidth,
+SectionProfile computeSection(const FrameDroplets& set, const SectionPlane& plane, double halfWidth,
                               double binSize) {
   if (!(binSize > 0.0)) throw std::invalid_argument("section: the bin size must be positive");
   const SubstrateFrame frame(set.info);

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 #include "metrics/SubstrateFrame.h"
 
 namespace splat::metrics {
@@ -33,7 +33,7 @@ struct SectionProfile {
 
 /// Particles with |(x - origin) . n_plane| <= halfWidth; profile bins of `binSize` centred on the
 /// plane origin's foot. Throws std::invalid_argument for a plane parallel to the substrate.
-SectionProfile computeSection(const ParticleSet& set, const SectionPlane& plane, double halfWidth,
+SectionProfile computeSection(const FrameDroplets& set, const SectionPlane& plane, double halfWidth,
                               double binSize);
 
 }  // namespace splat::metrics

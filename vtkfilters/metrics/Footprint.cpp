@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Footprint footprint2D(const ParticleSet& set, const std::vector<std::size_t>& members,
+Footprint footprint2D(const FrameDroplets& set, const std::vector<std::size_t>& members,
                       const SubstrateFrame& frame, double cell) {
   // 1D grid along t1; the footprint is the run of cells from the first to the last occupied
   // one (the main cluster is connected, so interior gaps are projection holes).
@@ -53,7 +53,7 @@ Footprint footprint2D(const ParticleSet& set, const std::vector<std::size_t>& me
   return f;
 }
 
-Footprint footprint3D(const ParticleSet& set, const std::vector<std::size_t>& members,
+Footprint footprint3D(const FrameDroplets& set, const std::vector<std::size_t>& members,
                       const SubstrateFrame& frame, double cell, bool closeGaps) {
   OccupancyGrid grid = OccupancyGrid::covering(set, members, frame, cell, /*padding=*/2);
   for (std::size_t i : members) grid.deposit(frame.u(set.point(i)), frame.v(set.point(i)),
@@ -106,7 +106,7 @@ Footprint footprint3D(const ParticleSet& set, const std::vector<std::size_t>& me
 
 }  // namespace
 
-Footprint computeFootprint(const ParticleSet& set, const std::vector<std::size_t>& members,
+Footprint computeFootprint(const FrameDroplets& set, const std::vector<std::size_t>& members,
                            const FootprintOptions& options) {
   const double cell = options.cellSize > 0.0 ? options.cellSize : set.info.spacing;
   if (!(cell > 0.0))

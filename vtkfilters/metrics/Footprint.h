@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 
 namespace splat::metrics {
 
@@ -27,7 +27,7 @@ struct Footprint {
 };
 
 /// Footprint of the particles `members` of `set` (indices into set). Empty members -> zeros/NaN.
-Footprint computeFootprint(const ParticleSet& set, const std::vector<std::size_t>& members,
+Footprint computeFootprint(const FrameDroplets& set, const std::vector<std::size_t>& members,
                            const FootprintOptions& options);
 
 }  // namespace splat::metrics

@@ -16,7 +16,7 @@ double equivalentDiameter(double volume, int dimension) {
 }
 }  // namespace
 
-FragmentResult analyzeFragments(const ParticleSet& set, const std::vector<int>& labels,
+FragmentResult analyzeFragments(const FrameDroplets& set, const std::vector<int>& labels,
                                 const FragmentOptions& options) {
   if (labels.size() != set.size())
     throw std::invalid_argument("fragments: " + std::to_string(labels.size()) + " labels for " +

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 
 namespace splat::metrics {
 
@@ -38,7 +38,7 @@ struct FragmentResult {
 
 /// `labels[i]` is the cluster of particle i (0..K-1, from a Euclidean clustering with link length
 /// about 1.5 dx). The main splat is the most massive cluster touching the substrate.
-FragmentResult analyzeFragments(const ParticleSet& set, const std::vector<int>& labels,
+FragmentResult analyzeFragments(const FrameDroplets& set, const std::vector<int>& labels,
                                 const FragmentOptions& options);
 
 }  // namespace splat::metrics

@@ -6,7 +6,7 @@
 
 namespace splat::metrics {
 
-OccupancyGrid OccupancyGrid::covering(const ParticleSet& set, const std::vector<std::size_t>& members,
+OccupancyGrid OccupancyGrid::covering(const FrameDroplets& set, const std::vector<std::size_t>& members,
                                       const SubstrateFrame& frame, double cell, std::size_t padding) {
   double umin = std::numeric_limits<double>::max(), vmin = umin, umax = -umin, vmax = -umin;
   for (std::size_t i : members) {

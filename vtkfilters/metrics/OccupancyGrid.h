@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 #include "metrics/SubstrateFrame.h"
 
 namespace splat::metrics {
@@ -13,7 +13,7 @@ class OccupancyGrid {
 public:
   /// A grid whose cell centres fall on the projected particles' lattice, with `padding` empty
   /// rings of cells around the bounding box (needed by closing).
-  static OccupancyGrid covering(const ParticleSet& set, const std::vector<std::size_t>& members,
+  static OccupancyGrid covering(const FrameDroplets& set, const std::vector<std::size_t>& members,
                                 const SubstrateFrame& frame, double cell, std::size_t padding);
 
   void deposit(double u, double v, double top);

@@ -5,7 +5,7 @@
 
 namespace splat::metrics {
 
-PhaseFractions computePhaseFractions(const ParticleSet& set) {
+PhaseFractions computePhaseFractions(const FrameDroplets& set) {
   PhaseFractions f;
   double total = 0.0;
   for (std::size_t i = 0; i < set.size(); ++i) {

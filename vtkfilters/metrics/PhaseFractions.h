@@ -2,7 +2,7 @@
 // Solid / mushy / liquid mass fractions of the droplet (Eq. 13 phases, contract Phase array).
 #include <cstddef>
 
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 
 namespace splat::metrics {
 
@@ -12,6 +12,6 @@ struct PhaseFractions {
 };
 
 /// Throws std::invalid_argument for a phase code other than 0, 1, 2.
-PhaseFractions computePhaseFractions(const ParticleSet& set);
+PhaseFractions computePhaseFractions(const FrameDroplets& set);
 
 }  // namespace splat::metrics

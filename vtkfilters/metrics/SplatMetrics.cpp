@@ -8,7 +8,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-MetricsRow computeMetrics(const ParticleSet& set, const std::vector<int>& labels,
+MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels,
                           const HeightStats& front, const MetricsOptions& options) {
   MetricsRow row;
   row.time = set.info.time;

@@ -8,8 +8,8 @@
 
 #include "metrics/Footprint.h"
 #include "metrics/FragmentAnalysis.h"
+#include "metrics/FrameDroplets.h"
 #include "metrics/FrontGeometry.h"
-#include "metrics/ParticleSet.h"
 #include "metrics/PhaseFractions.h"
 
 namespace splat::metrics {
@@ -34,7 +34,7 @@ struct MetricsRow {
 };
 
 /// Metrics of `set` given its cluster labels; `front` comes from the phase-front filter.
-MetricsRow computeMetrics(const ParticleSet& set, const std::vector<int>& labels,
+MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels,
                           const HeightStats& front, const MetricsOptions& options);
 
 /// Fills spreadingSpeed of `row` from the previous row (backward difference).

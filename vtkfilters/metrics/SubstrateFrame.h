@@ -3,7 +3,7 @@
 // (+x projected onto the plane), t2 = n x t1, n the substrate normal.
 #include <array>
 
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 
 namespace splat::metrics {
 

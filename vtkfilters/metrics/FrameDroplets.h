@@ -15,13 +15,13 @@ struct FrameInfo {
   double spacing = 0.0;              ///< initial particle spacing dx, m
   double smoothingLength = 0.0;      ///< h, m
   double dropletDiameter = 0.0;      ///< d, m
-  double impactAngleDeg = 90.0;      ///< degrees between velocity and substrate
+  double impactAngleDeg = 90.0;      ///< impact angle theta from the substrate normal, degrees (ImpactAngle)
   std::array<double, 3> substrateOrigin{0.0, 0.0, 0.0};
   std::array<double, 3> substrateNormal{0.0, 0.0, 1.0};
 };
 
 /// Droplet particles (Kind == 0) as structure of arrays; substrate particles are not included.
-struct ParticleSet {
+struct FrameDroplets {
   FrameInfo info;
   std::vector<double> position;        ///< 3 x N, m
   std::vector<double> mass;            ///< kg (per unit depth in 2D)
