@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "case/CaseReader.h"
-#include "case/Dimensionless.h"
+#include "case/ImpactNumbers.h"
 #include "kernel/KernelConstants.h"
 
 namespace splat {

@@ -7,7 +7,7 @@
 
 #include "SplatVersion.h"
 #include "case/CaseReader.h"
-#include "case/Dimensionless.h"
+#include "case/ImpactNumbers.h"
 #include "common/Error.h"
 #include "kernel/KernelConstants.h"
 

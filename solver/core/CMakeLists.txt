@@ -3,7 +3,7 @@ add_library(splat_core
   case/CaseSchema.cpp
   case/CaseReader.cpp
   case/CaseValidation.cpp
-  case/Dimensionless.cpp
+  case/ImpactNumbers.cpp
   scene/SceneBuilder.cpp
   physics/ModelFactory.cpp
   physics/surface/CalibrationFile.cpp

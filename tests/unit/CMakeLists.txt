@@ -1,6 +1,6 @@
 add_executable(splat_unit_tests
   CaseReaderTest.cpp
-  DimensionlessTest.cpp
+  ImpactNumbersTest.cpp
   RunLoopTest.cpp
 )
 target_link_libraries(splat_unit_tests PRIVATE splat_app splat_core GTest::gtest GTest::gtest_main)

@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "case/Dimensionless.h"
+#include "case/ImpactNumbers.h"
 #include "kernel/KernelConstants.h"
 
 using namespace splat;
 
-TEST(Dimensionless, ReferenceSceneNumbers) {
+TEST(ImpactNumbers, ReferenceSceneNumbers) {
   Case c;  // default material is the study's YSZ
   c.droplet.diameter = 60e-6;
   c.droplet.speed = 80.0;
@@ -24,7 +24,7 @@ TEST(Dimensionless, ReferenceSceneNumbers) {
   EXPECT_NEAR(n.stefan, 580.0 * 2450.0 / 7.07e5, 1e-12);  // about 2.0
 }
 
-TEST(Dimensionless, CriticalAngleFollowsEq18NotTheStudysClaim) {
+TEST(ImpactNumbers, CriticalAngleFollowsEq18NotTheStudysClaim) {
   Case c;
   c.material.surface_tension = 0.43;
   // Physics card item 1: cos(theta_c) = 0.2287 sigma^0.4 -> 80.6 degrees for sigma = 0.43 N/m.
@@ -36,7 +36,7 @@ TEST(Dimensionless, CriticalAngleFollowsEq18NotTheStudysClaim) {
   EXPECT_NEAR(impactNumbers(c).sommerfeld, 58.0, 1e-6);
 }
 
-TEST(Dimensionless, NormalComponentOnly) {
+TEST(ImpactNumbers, NormalComponentOnly) {
   Case c;
   c.droplet.impact_angle = kPi / 3;  // cos = 0.5
   const double re0 = 5890.0 * 60e-6 * 80.0 / 0.008;

@@ -1,4 +1,4 @@
-#include "case/Dimensionless.h"
+#include "case/ImpactNumbers.h"
 
 #include <cmath>
 

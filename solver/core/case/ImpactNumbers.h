@@ -1,5 +1,5 @@
 #pragma once
-// Dimensionless groups of an impact (seed paper Eqs. 14-18, 20; physics card).
+// The dimensionless groups of an impact, seed paper Eqs. 14-18 and 20 (physics card).
 // We and Re use the normal velocity V cos(theta), as the study does.
 #include "case/Case.h"
 
