@@ -28,16 +28,16 @@ include(SplatTesting)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(benchmark REQUIRED)
 if(SPLAT_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)  # tests/bench (splat_core_bench)
   enable_testing()
   include(GoogleTest)
 endif()
 
 if(SPLAT_WITH_VTK)
+  find_package(CLI11 REQUIRED)  # the splatsph command line (solver/cli), built only with the VTK I/O layer
   find_package(MPI REQUIRED COMPONENTS C)  # before VTK: ParaView's VTK links MPI::MPI_C
   find_package(ParaView REQUIRED COMPONENTS RemotingServerManager)
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML FiltersPoints FiltersCore
