@@ -1,5 +1,5 @@
 # pvplugin: the SplatSPH ParaView plugin (server-manager XML over the SplatFilters module), the
-# offscreen render scripts and the colour-map presets (issue 6; docs/paraview.md).
+# offscreen render scripts and the colour-map presets (docs/paraview.md).
 #
 # Build-tree layout (the same relative layout is installed under CMAKE_INSTALL_PREFIX):
 #   lib/paraview-5.11/plugins/SplatSPH/SplatSPH.so   the plugin (LoadPlugin / PV_PLUGIN_PATH)

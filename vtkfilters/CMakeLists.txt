@@ -1,4 +1,4 @@
-# vtkfilters: splat post-processing (issue 5; docs/metrics.md).
+# vtkfilters: splat post-processing (docs/metrics.md).
 #   splat_metrics            VTK-free metric algorithms, always built (include root: vtkfilters/,
 #                            `#include "metrics/Footprint.h"`).
 #   SplatSPH::SplatFilters   VTK module (library SplatFilters) with vtkSplatPhaseFront,

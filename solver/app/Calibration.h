@@ -23,7 +23,7 @@ namespace splat {
 struct CalibrationSettings {
   std::vector<double> radii_dx;     ///< drop radii in spacings (empty: 8, 11, 15 in 2D; 5, 6.5, 8 in 3D)
   double target_sigma = 0.0;        ///< N/m (0: material.surface_tension)
-  double sound_speed = 30.0;        ///< c0 of the static runs, m/s (physics card: 20-50)
+  double sound_speed = 30.0;        ///< c0 of the static runs, m/s (20-60 m/s; docs/physics-models.md)
   double settle_viscosity_factor = 10.0;  ///< extra viscosity that damps the static drops' shape modes
   double settle_times = 2.0;        ///< capillary times sqrt(rho R^3/sigma) before averaging ...
   double average_times = 2.0;       ///< ... and averaged over

@@ -1,6 +1,6 @@
 // An 80 m/s drop fired normally onto the substrate never crosses it: every fluid particle over the
-// substrate stays at z > 0 after every step (Adami wall pressure, issue 3 item 7), in 2D with the study's cubic
-// spline (h/dx = 1) and with Wendland C2, and in 3D.
+// substrate stays at z > 0 after every step (Adami wall pressure; docs/architecture.md, "No wall
+// crossing"), in 2D with the study's cubic spline (h/dx = 1) and with Wendland C2, and in 3D.
 #include <gtest/gtest.h>
 
 #include <cmath>

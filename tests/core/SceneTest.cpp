@@ -127,7 +127,7 @@ TEST(Scene, FrameFollowsTheContract) {
   ASSERT_NE(f.fieldArray("SubstrateNormal"), nullptr);
   EXPECT_EQ(f.fieldArray("SubstrateNormal")->values[2], 1.0);
   EXPECT_EQ(f.fieldArray("Dimension")->values[0], 2.0);
-  // Estimates: c0 = 10 V; CFL governs the reference scene (~0.4 ns, physics card).
+  // Estimates: c0 = 10 V; CFL governs the reference scene (~0.4 ns).
   const RunEstimate e = sim->estimate();
   EXPECT_NEAR(e.sound_speed, 800.0, 1e-9);
   EXPECT_EQ(e.governing_limit, "cfl");

@@ -45,7 +45,7 @@ struct ShearCase {
   double tolerance;  ///< L2 bound
 };
 
-// The 5 % for both models. A wrong viscosity factor of 2 gives ~50 %; the old wall closure
+// 5 % for both models (docs/validation.md). A wrong viscosity factor of 2 gives ~50 %; the old wall closure
 // of the stress model (tau_wall = tau_i) drove a 2dx zig-zag that Eq. 3 cannot damp: 13.4 %.
 constexpr double kMorrisTolerance = 0.05;
 constexpr double kStressTolerance = 0.05;

@@ -1,4 +1,4 @@
-# Thermal models (issue 4): unit tests of the pair formulas and the phase rule, and physics
+# Thermal models (docs/physics-models.md): unit tests of the pair formulas and the phase rule, and physics
 # validation against exact solutions (conduction, Stefan, energy budget, Laplace, oscillation).
 splat_gtest(splat_thermal_unit_tests LABEL unit SOURCES
   EnthalpyRuleTest.cpp

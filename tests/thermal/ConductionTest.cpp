@@ -1,4 +1,4 @@
-// Two-slab conduction against the erf solution (physics card): Cleary-Monaghan conduction with the
+// Two-slab conduction against the erf solution (docs/validation.md): Cleary-Monaghan conduction with the
 // harmonic mean of k, between two fluid slabs and between a fluid slab and a conducting substrate.
 #include <gtest/gtest.h>
 

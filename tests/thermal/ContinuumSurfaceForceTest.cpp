@@ -1,4 +1,4 @@
-// Continuum surface force (physics/surface/ContinuumSurfaceForce.h, issue 4) with sigma = 0.45 N/m
+// Continuum surface force (physics/surface/ContinuumSurfaceForce.h) with sigma = 0.45 N/m
 // as given, no calibration; 2D YSZ drops, Wendland C2 at h = 1.5 dx, dx = 1.5 um, continuity density
 // (the model needs it) with delta-SPH 0.1 and artificial viscosity alpha = 0.02 (docs/physics-models.md).
 //  - Flat surface: the colour gradient of a half-lattice summed over its rows is 1/2 (the basis of

@@ -1,4 +1,4 @@
-// Energy budget over a whole impact (issue 4): kinetic + internal + heat taken by the substrate is
+// Energy budget over a whole impact (Eq. 12): kinetic + internal + heat taken by the substrate is
 // conserved. A coarse 2D YSZ droplet (the reference scene at dx = 3 um) hits the 500 K isothermal
 // substrate at 80 m/s, 45 degrees, and spreads while it conducts heat into the substrate.
 #include <gtest/gtest.h>
@@ -37,7 +37,7 @@ TEST(EnergyBudget, ImpactConservesKineticInternalAndSubstrateHeat) {
   // ~316 droplet particles is solid (0.9-1.3 % seen, i.e. 3-4 particles, depending on the thread count).
   EXPECT_GT(d.solid_fraction, 0.003);
   EXPECT_LT(worst, 0.01);
-  // Stricter than the issue's 1 % of the total: the change measured against the kinetic energy alone.
+  // Stricter than 1 % of the total: the change measured against the kinetic energy alone.
   EXPECT_LT(worst_ke, 0.02);
 }
 

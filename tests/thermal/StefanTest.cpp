@@ -1,4 +1,4 @@
-// Two-phase Stefan problem (Neumann) against a cold isothermal wall (physics card): the enthalpy
+// Two-phase Stefan problem (Neumann) against a cold isothermal wall (docs/validation.md): the enthalpy
 // rule with conduction, YSZ on a 500 K wall and an aluminium-like metal on a 300 K wall.
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ double stefanError(const Material& m, double T_wall, double T_liquid, double dx,
 TEST(Stefan, YszOn500KWallFrontWithin5Percent) {
   const Material ysz;
   const Neumann n{ysz, 500.0, 3000.0};
-  EXPECT_NEAR(n.lambda(), 0.78, 0.03);  // physics card: about 0.80, s(100 us) about 12 um
+  EXPECT_NEAR(n.lambda(), 0.78, 0.03);  // YSZ on a 500 K wall: about 0.8, s(100 us) about 12 um
   EXPECT_NEAR(n.front(100e-6), 12e-6, 0.6e-6);
   double s = 0;
   EXPECT_LT(stefanError(ysz, 500.0, 3000.0, 0.75e-6, 50e-6, &s), 0.05);

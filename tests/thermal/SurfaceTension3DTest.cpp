@@ -1,4 +1,4 @@
-// Surface tension after calibration in 3D (issue 4): the Tartakovsky-Meakin pairwise force,
+// Surface tension after calibration in 3D (docs/physics-models.md): the Tartakovsky-Meakin pairwise force,
 // Wendland C2 at h = 1.5 dx, YSZ at the study's 3D spacing dx = 3 um, with the shipped 3D relation of
 // cases/calibration/pairwise-cosine.toml (`splatsph calibrate`, static drops of 8, 10 and 12 spacings
 // at c0 = 30 m/s, command in docs/physics-models.md, "Calibration").

@@ -1,4 +1,4 @@
-// Surface tension after calibration (issue 4): `splatsph calibrate`'s static-drop procedure
+// Surface tension after calibration (docs/physics-models.md): `splatsph calibrate`'s static-drop procedure
 // (solver/app/Calibration.h) on the Tartakovsky-Meakin pairwise force, 2D YSZ drops.
 //  - Laplace: calibrate the strength on drops of 11, 15 and 20 spacings, then a drop of 13 spacings
 //    with the strength for sigma = 0.45 N/m must hold p_in - p0 = sigma/R within 10 %; p is the

@@ -60,7 +60,7 @@ inline void runTo(Simulation& sim, double t) {
   while (sim.time() < t * (1 - 1e-12)) sim.step();
 }
 
-/// Two semi-infinite slabs in contact at z = 0 (physics card): T_c = (e1 T1 + e2 T2)/(e1 + e2).
+/// Two semi-infinite slabs in contact at z = 0 (docs/validation.md): T_c = (e1 T1 + e2 T2)/(e1 + e2).
 struct TwoSlabs {
   double T1, e1, a1;  ///< z < 0: initial T, effusivity sqrt(k rho c), diffusivity
   double T2, e2, a2;  ///< z > 0
@@ -72,7 +72,7 @@ struct TwoSlabs {
   }
 };
 
-/// Neumann's two-phase Stefan problem (physics card): lambda from
+/// Neumann's two-phase Stefan problem (docs/validation.md): lambda from
 /// Ste_s e^-l^2/erf l - (Ste_l/r) e^-l^2 r^2/erfc(l r) = l sqrt(pi), r = sqrt(a_s/a_l); s = 2 l sqrt(a_s t).
 struct Neumann {
   Material m;

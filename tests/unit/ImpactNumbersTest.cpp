@@ -1,4 +1,4 @@
-// Impact groups against the numbers of the physics card (derived by hand from Table 1).
+// Impact groups (seed paper Eqs. 14-18) against numbers derived by hand from the study's Table 1.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,7 +27,8 @@ TEST(ImpactNumbers, ReferenceSceneNumbers) {
 TEST(ImpactNumbers, CriticalAngleFollowsEq18NotTheStudysClaim) {
   Case c;
   c.material.surface_tension = 0.43;
-  // Physics card item 1: cos(theta_c) = 0.2287 sigma^0.4 -> 80.6 degrees for sigma = 0.43 N/m.
+  // Eq. 18 with the study's values: cos(theta_c) = 0.2287 sigma^0.4 -> 80.6 degrees for sigma = 0.43 N/m
+  // (docs/physics-models.md, "Decisions").
   EXPECT_NEAR(impactNumbers(c).critical_angle * 180 / kPi, 80.6, 0.1);
   c.material.surface_tension = 17.5;  // the sigma that 44 degrees would need
   EXPECT_NEAR(impactNumbers(c).critical_angle * 180 / kPi, 44.0, 0.5);

@@ -17,7 +17,7 @@ struct FrameMetricsOptions {
 metrics::MetricsRow computeFrameMetrics(vtkDataObject* data, vtkMultiProcessController* controller,
                                         const FrameMetricsOptions& options);
 
-/// Default link length: 1.5 dx (physics card, "Splash decision").
+/// Default link length: 1.5 dx (docs/metrics.md, "Parameters and their defaults").
 inline double linkLengthFor(const metrics::FrameInfo& info, double requested) {
   return requested > 0.0 ? requested : 1.5 * info.spacing;
 }

@@ -7,7 +7,7 @@
  * substrate (a particle centre within ContactHeight of it, default ParticleSpacing); the other
  * clusters with at least MinFragmentParticles particles (default 5) are ejecta, smaller ones
  * debris. The frame splashed when the ejecta carry more than SplashThreshold (default 1 %) of
- * the droplet mass (physics card, "Splash decision"; docs/metrics.md).
+ * the droplet mass (docs/metrics.md, "Fragments and splash").
  *
  * Output 0: the input particles with point arrays ClusterId (-1 for substrate particles) and
  * FragmentRole (-1 substrate, 0 main splat, 1 ejecta, 2 debris).

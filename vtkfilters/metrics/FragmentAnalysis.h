@@ -1,6 +1,6 @@
 #pragma once
 // Main splat, ejecta and the splash verdict from cluster labels of the droplet particles
-// (physics card, "Splash decision"; docs/metrics.md, "Fragments and splash").
+// (docs/metrics.md, "Fragments and splash").
 #include <cstddef>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The dimensionless groups of an impact, seed paper Eqs. 14-18 and 20 (physics card).
+// The dimensionless groups of an impact, seed paper Eqs. 14-18 and 20.
 // We and Re use the normal velocity V cos(theta), as the study does.
 #include "case/Case.h"
 
@@ -17,7 +17,7 @@ struct ImpactNumbers {
   double madejski_jones_flattening = 0;  ///< xi = 1.2941 Re^0.125 (Eq. 20, alpha = 0.125)
 };
 
-/// The groups from the case's own properties (never a hard-coded 44 degrees; physics card item 1).
+/// The groups from the case's own properties; never a hard-coded 44 degrees (docs/physics-models.md).
 ImpactNumbers impactNumbers(const Case& c);
 
 }  // namespace splat

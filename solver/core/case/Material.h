@@ -1,6 +1,7 @@
 #pragma once
-// Material properties (SI). The defaults are the study's YSZ (seed paper, Table 1; sigma from the
-// physics card); cases/materials/ysz.toml holds the same values as a file users copy.
+// Material properties (SI). The defaults are the study's YSZ (seed paper, Table 1; sigma, which the
+// study does not give, from docs/physics-models.md, "Decisions"); cases/materials/ysz.toml holds the
+// same values as a file users copy.
 #include <string>
 
 namespace splat {
@@ -9,7 +10,7 @@ struct Material {
   std::string name = "YSZ";
   double density = 5890.0;               ///< rho, kg/m^3 (rho_s = rho_l in the study)
   double viscosity = 0.008;               ///< mu, Pa s
-  double surface_tension = 0.45;          ///< sigma, N/m (the study gives none; card: 0.45 for YSZ)
+  double surface_tension = 0.45;          ///< sigma, N/m (the study gives none; the project's 0.45 for YSZ)
   double conductivity_solid = 2.0;       ///< k_s, W/(m K)
   double conductivity_liquid = 2.32;      ///< k_l, W/(m K)
   double specific_heat_solid = 580.0;   ///< c_s, J/(kg K)

@@ -1,7 +1,7 @@
 #pragma once
 // Pair formulas of the heat models, on plain numbers so they can be tested on hand-built pairs.
 //
-// Cleary & Monaghan (1999) conduction, physics card item 2:
+// Cleary & Monaghan (1999) conduction, the default heat model (docs/physics-models.md, "Decisions"):
 //   du_i/dt = sum_j m_j 4 k_i k_j / (rho_i rho_j (k_i + k_j)) (T_i - T_j) x_ij . grad_i W_ij / (r^2 + eta^2)
 // With a thermal contact resistance R_c (m^2 K/W) between i and j the two half-distances and the
 // resistance add in series: 4 k_i k_j/(k_i + k_j) = 2 r / (r/2k_i + r/2k_j) becomes
@@ -12,7 +12,7 @@
 // Eq. 10 as printed lacks m_j and one density; the dimensionally consistent form used here is
 // conduction with the pair conductivity k_ij = c_p,ij (q_i + q_j)/2, c_p,ij = (c_p,i + c_p,j)/2 (Eq. 11):
 //   du_i/dt = sum_j m_j 2 k_ij / (rho_i rho_j) (T_i - T_j) x_ij . grad_i W_ij / (r^2 + eta^2).
-// It vanishes where div v = 0 (card item 2): not physical conduction.
+// It vanishes where div v = 0: not physical conduction (docs/physics-models.md, "Decisions").
 
 namespace splat {
 

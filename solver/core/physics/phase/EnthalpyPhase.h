@@ -1,5 +1,5 @@
 #pragma once
-// Solidification by the enthalpy rule (Eq. 13, physics card items 3 and 5), as a physics model.
+// Solidification by the enthalpy rule (Eq. 13), as a physics model (decisions: docs/physics-models.md).
 // The energy equation keeps u and the thermal state (T, f, Phase); this model turns it into motion:
 //  - solid particles (u below c_s T_m) stop and act as wall for the liquid when physics.solid_is_wall
 //    (particles.frozen = 1, velocity 0: the stepper skips their hydrodynamics, their density and

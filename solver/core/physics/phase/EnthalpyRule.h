@@ -1,5 +1,5 @@
 #pragma once
-// The enthalpy phase rule (seed paper Eq. 13 with two specific heats, physics card item 3):
+// The enthalpy phase rule (seed paper Eq. 13 with two specific heats, docs/physics-models.md, "Decisions"):
 //   u = c_s T                          T < T_m          solid   (f = 0)
 //   u = c_s T_m + f L                  T = T_m          mushy   (0 <= f <= 1)
 //   u = c_s T_m + L + c_l (T - T_m)    T > T_m          liquid  (f = 1)

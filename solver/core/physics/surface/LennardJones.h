@@ -5,7 +5,7 @@
 //   f_i = -sum_j (V_i phi_i + V_j phi_j) grad_i W_ij,  V = m/rho,  a_i = f_i/m_i.
 // Wall neighbours enter phi_i with the factor substrate.adhesion and take phi_j = phi_i.
 // epsilon is given directly or derived from material.surface_tension through the calibration
-// (physics card item 4: the potential is strongly repulsive at nearest neighbours, minimum at 1.12 s_r).
+// (docs/physics-models.md: the potential is strongly repulsive at nearest neighbours, minimum at 1.12 s_r).
 #include <cmath>
 #include <string>
 #include <vector>
