@@ -7,6 +7,7 @@
 #include "case/Case.h"
 #include "case/CaseReader.h"
 #include "kernel/CubicSpline.h"
+#include "kernel/KernelConstants.h"
 #include "scene/SceneBuilder.h"
 #include "sim/SphSolver.h"
 
@@ -59,7 +60,7 @@ inline void runTo(Simulation& sim, double t) {
   while (sim.time() < t * (1 - 1e-12)) sim.step();
 }
 
-/// Two semi-infinite slabs in contact at z = 0 (physics card): T_c = (e1 T1 + e2 T2)/(e1 + e2).
+/// Two semi-infinite slabs in contact at z = 0 (docs/validation.md): T_c = (e1 T1 + e2 T2)/(e1 + e2).
 struct TwoSlabs {
   double T1, e1, a1;  ///< z < 0: initial T, effusivity sqrt(k rho c), diffusivity
   double T2, e2, a2;  ///< z > 0
@@ -71,7 +72,7 @@ struct TwoSlabs {
   }
 };
 
-/// Neumann's two-phase Stefan problem (physics card): lambda from
+/// Neumann's two-phase Stefan problem (docs/validation.md): lambda from
 /// Ste_s e^-l^2/erf l - (Ste_l/r) e^-l^2 r^2/erfc(l r) = l sqrt(pi), r = sqrt(a_s/a_l); s = 2 l sqrt(a_s t).
 struct Neumann {
   Material m;
@@ -82,7 +83,7 @@ struct Neumann {
     const double r = std::sqrt(m.diffusivitySolid() / m.diffusivityLiquid());
     auto g = [&](double l) {
       return Ss * std::exp(-l * l) / std::erf(l) - Sl / r * std::exp(-l * l * r * r) / std::erfc(l * r) -
-             l * std::sqrt(3.14159265358979323846);
+             l * std::sqrt(kPi);
     };
     double lo = 1e-6, hi = 5.0;
     for (int k = 0; k < 200; ++k) {

@@ -5,10 +5,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "case/CaseReader.h"
+#include "case/Schema.h"
 #include "common/Error.h"
+#include "kernel/KernelConstants.h"
+#include "physics/surface/CalibrationFile.h"
 
 using namespace splat;
 
@@ -32,7 +36,7 @@ TEST(CaseReader, ReadsValuesAndConvertsDegrees) {
       "t.toml");
   EXPECT_EQ(c.dimension, 3);
   EXPECT_DOUBLE_EQ(c.droplet.diameter, 5e-5);
-  EXPECT_NEAR(c.droplet.impact_angle, M_PI / 6, 1e-15);
+  EXPECT_NEAR(c.droplet.impact_angle, kPi / 6, 1e-15);
   EXPECT_EQ(c.numerics.kernel, KernelType::WendlandC2);
   EXPECT_EQ(c.output.directory, "out/t");
 }
@@ -101,7 +105,7 @@ TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {
   const std::string text = resolvedCaseToml(a);
   const Case b = readCaseString(text, "resolved.toml");
   EXPECT_EQ(withoutComments(resolvedCaseToml(b)), withoutComments(text));
-  EXPECT_NEAR(b.droplet.impact_angle, M_PI / 4, 1e-12);
+  EXPECT_NEAR(b.droplet.impact_angle, kPi / 4, 1e-12);
   EXPECT_DOUBLE_EQ(b.material.conductivity_liquid, 2.32);
   ASSERT_EQ(b.fluid_boxes.size(), 1u);
   EXPECT_DOUBLE_EQ(b.fluid_boxes[0].max[2], 1e-4);
@@ -113,4 +117,16 @@ TEST(CaseReader, FormatDocIsCurrent) {
   ASSERT_TRUE(in) << "docs/case-format.md is missing; regenerate with `splatsph case-format`";
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(doc, caseFormatMarkdown()) << "docs/case-format.md is stale: rerun this test with SPLAT_UPDATE_DOCS=1";
+}
+
+// Enum names outside the reader (calibration files, the benchmark table) are the schema's own.
+TEST(CaseSchema, EnumNamesAreTheCaseFileNames) {
+  EXPECT_EQ(kernelName(KernelType::CubicSpline), "cubic_spline");
+  EXPECT_EQ(kernelName(KernelType::WendlandC4), "wendland_c4");
+  EXPECT_EQ(surfaceTensionName(SurfaceTensionModel::PairwiseCosine), "pairwise_cosine");
+  EXPECT_STREQ(kernelKey(KernelType::WendlandC2), "wendland_c2");
+  EXPECT_STREQ(surfaceModelKey(SurfaceTensionModel::Csf), "csf");
+  EXPECT_EQ(enumName("numerics.density", static_cast<int>(DensityModel::Continuity)), "continuity");
+  EXPECT_THROW(enumName("numerics.spacing", 0), std::logic_error);
+  EXPECT_THROW(enumName("numerics.kernel", 3), std::logic_error);
 }

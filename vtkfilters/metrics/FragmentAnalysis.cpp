@@ -6,18 +6,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "metrics/Constants.h"
 #include "metrics/SubstrateFrame.h"
 
 namespace splat::metrics {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
 double equivalentDiameter(double volume, int dimension) {
   return dimension == 2 ? std::sqrt(4.0 * volume / kPi) : std::cbrt(6.0 * volume / kPi);
 }
 }  // namespace
 
-FragmentResult analyzeFragments(const ParticleSet& set, const std::vector<int>& labels,
+FragmentResult analyzeFragments(const FrameDroplets& set, const std::vector<int>& labels,
                                 const FragmentOptions& options) {
   if (labels.size() != set.size())
     throw std::invalid_argument("fragments: " + std::to_string(labels.size()) + " labels for " +

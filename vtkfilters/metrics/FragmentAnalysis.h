@@ -1,10 +1,10 @@
 #pragma once
 // Main splat, ejecta and the splash verdict from cluster labels of the droplet particles
-// (physics card, "Splash decision"; docs/metrics.md, "Fragments and splash").
+// (docs/metrics.md, "Fragments and splash").
 #include <cstddef>
 #include <vector>
 
-#include "metrics/ParticleSet.h"
+#include "metrics/FrameDroplets.h"
 
 namespace splat::metrics {
 
@@ -38,7 +38,7 @@ struct FragmentResult {
 
 /// `labels[i]` is the cluster of particle i (0..K-1, from a Euclidean clustering with link length
 /// about 1.5 dx). The main splat is the most massive cluster touching the substrate.
-FragmentResult analyzeFragments(const ParticleSet& set, const std::vector<int>& labels,
+FragmentResult analyzeFragments(const FrameDroplets& set, const std::vector<int>& labels,
                                 const FragmentOptions& options);
 
 }  // namespace splat::metrics

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "case/Case.h"
+#include "kernel/KernelConstants.h"
 
 namespace splat {
 
@@ -60,7 +61,7 @@ class Schema {
   KeySpec<T>& angle(std::string path, std::function<double&(T&)> ref, std::string doc, double min_deg,
                     double max_deg) {
     auto& k = number(std::move(path), ref, "deg", std::move(doc), min_deg, max_deg);
-    k.scale = 3.14159265358979323846 / 180.0;
+    k.scale = kPi / 180.0;
     return k;
   }
   template <class I>
@@ -126,5 +127,14 @@ const Schema<Case>& caseSchema();
 const Schema<Material>& materialSchema();
 const Schema<FluidBox>& fluidBoxSchema();
 const Schema<WallBox>& wallBoxSchema();
+
+/// The case-file name of value `value` of the enum key `path` of caseSchema(), e.g.
+/// enumName("numerics.kernel", 1) == "wendland_c2": the schema is the one place enum names are
+/// spelled. Throws std::logic_error when `path` is not an enum key or `value` is out of range.
+const std::string& enumName(const std::string& path, int value);
+inline const std::string& kernelName(KernelType k) { return enumName("numerics.kernel", static_cast<int>(k)); }
+inline const std::string& surfaceTensionName(SurfaceTensionModel m) {
+  return enumName("physics.surface_tension", static_cast<int>(m));
+}
 
 }  // namespace splat

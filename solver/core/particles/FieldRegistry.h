@@ -3,11 +3,11 @@
 // Each field is one contiguous array; every field is permuted with the particles on a re-sort,
 // and exported fields are written into frames by name.
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "common/Error.h"
-#include "output/Frame.h"
+#include "particles/ArrayType.h"
 
 namespace splat {
 

@@ -3,10 +3,9 @@
 #include <cmath>
 
 #include "common/Error.h"
+#include "particles/Axes.h"
 
 namespace splat {
-
-int wallLayers(double support, double dx) { return static_cast<int>(std::ceil(support / dx - 1e-9)); }
 
 template <int D>
 SceneBuilder<D>::SceneBuilder(double dx, double rho0, double mu, std::function<double(double)> W, double support)
@@ -159,16 +158,6 @@ Scene<D> SceneBuilder<D>::build() const {
   return s;
 }
 
-namespace {
-template <int D>
-VecD<D> internal(const Vec3& f) {
-  VecD<D> v;
-  if constexpr (D == 2) v << f[0], f[2];
-  else v << f[0], f[1], f[2];
-  return v;
-}
-}  // namespace
-
 template <int D>
 Scene<D> buildScene(const Case& c, std::function<double(double)> W, double support) {
   const double dx = c.numerics.spacing;
@@ -178,29 +167,26 @@ Scene<D> buildScene(const Case& c, std::function<double(double)> W, double suppo
   using Vec = VecD<D>;
   if (c.droplet.enabled) {
     const double th = c.droplet.impact_angle, V = c.droplet.speed;
-    const Vec vel = internal<D>({V * std::sin(th), 0.0, -V * std::cos(th)});
+    const Vec vel = toInternal<D>({V * std::sin(th), 0.0, -V * std::cos(th)});
     const double gap = c.droplet.gap > 0 ? c.droplet.gap : support;
     b.addDroplet(Vec::Zero(), gap, c.droplet.diameter, c.droplet.lattice, vel, c.droplet.temperature);
   }
   for (const auto& fb : c.fluid_boxes)
-    b.addFluidBox(internal<D>(fb.min), internal<D>(fb.max), internal<D>(fb.velocity), fb.temperature);
-  if (c.substrate.enabled) {
-    const double d = c.droplet.diameter;
-    const double L = c.substrate.length > 0 ? c.substrate.length : 6 * d;
-    const double Wy = c.substrate.width > 0 ? c.substrate.width : 6 * d;
+    b.addFluidBox(toInternal<D>(fb.min), toInternal<D>(fb.max), toInternal<D>(fb.velocity), fb.temperature);
+  const SubstrateSlab<D> slab = substrateSlab<D>(c, support);
+  if (slab.enabled) {
     Vec lo = Vec::Zero(), hi = Vec::Zero();
-    lo[0] = -0.5 * L;
-    hi[0] = 0.5 * L;
-    if constexpr (D == 3) {
-      lo[1] = -0.5 * Wy;
-      hi[1] = 0.5 * Wy;
+    for (int a = 0; a < D - 1; ++a) {
+      lo[a] = -slab.half_extent[a];
+      hi[a] = slab.half_extent[a];
     }
-    const int sub_layers = std::max(layers, static_cast<int>(std::lround(c.substrate.thickness / dx)));
-    b.addSubstrate(lo, hi, sub_layers, c.substrate.temperature);
+    b.addSubstrate(lo, hi, slab.layers, c.substrate.temperature);
   }
   for (const auto& wb : c.wall_boxes)
-    b.addWallBox(internal<D>(wb.min), internal<D>(wb.max), wb.open_top, layers, wb.temperature);
-  return b.build();
+    b.addWallBox(toInternal<D>(wb.min), toInternal<D>(wb.max), wb.open_top, layers, wb.temperature);
+  Scene<D> s = b.build();
+  s.slab = slab;
+  return s;
 }
 
 template class SceneBuilder<2>;

@@ -5,21 +5,12 @@
 #include <limits>
 
 #include "common/Error.h"
+#include "particles/Axes.h"
 #include "physics/ModelFactory.h"
 #include "physics/PairLoop.h"
 #include "sim/SphSolver.h"
 
 namespace splat {
-
-namespace {
-template <int D>
-VecD<D> toInternal(const Vec3& f) {
-  VecD<D> v;
-  if constexpr (D == 2) v << f[0], f[2];
-  else v << f[0], f[1], f[2];
-  return v;
-}
-}  // namespace
 
 template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c)
@@ -56,16 +47,7 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
   gravity_ = toInternal<D>(c.physics.gravity);
   for (std::size_t w = ps_.fluidCount(); w < ps_.size(); ++w)
     if (ps_.vwall[w].squaredNorm() > 0) moving_walls_ = true;
-  if (c.substrate.enabled) {
-    // The same slab as buildScene(): max(kernel-support layers, thickness/dx) rows below z = 0.
-    const double dx = c.numerics.spacing, d = c.droplet.diameter;
-    const int layers = std::max(wallLayers(kernel_.support(), dx),
-                                static_cast<int>(std::lround(c.substrate.thickness / dx)));
-    slab_.enabled = true;
-    slab_.depth = layers * dx;
-    slab_.half_extent[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
-    if constexpr (D == 3) slab_.half_extent[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
-  }
+  slab_ = scene.slab;
   hydro_ = std::make_unique<Hydrodynamics<D, K>>(c, eos_, kernel_, gravity_, slab_);
   hydro_->initialise(ps_, eos_);
   for (std::size_t i = 0; i < ps_.fluidCount(); ++i) ps_.p[i] = eos_.pressure(ps_.rho[i]);

@@ -1,5 +1,5 @@
 #pragma once
-// Solidification by the enthalpy rule (Eq. 13, physics card items 3 and 5), as a physics model.
+// Solidification by the enthalpy rule (Eq. 13), as a physics model (decisions: docs/physics-models.md).
 // The energy equation keeps u and the thermal state (T, f, Phase); this model turns it into motion:
 //  - solid particles (u below c_s T_m) stop and act as wall for the liquid when physics.solid_is_wall
 //    (particles.frozen = 1, velocity 0: the stepper skips their hydrodynamics, their density and
@@ -20,6 +20,7 @@
 //    splat is frozen, droplet particles with no chain of neighbours to the substrate;
 //  (the core's diagnostics sum the mass fractions of the three phases from the Phase field).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -29,6 +30,7 @@
 #include "physics/PhysicsModel.h"
 #include "physics/heat/ThermalFields.h"
 #include "physics/phase/EnthalpyRule.h"
+#include "scene/SubstrateSlab.h"
 
 namespace splat {
 
@@ -44,15 +46,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
         quiescent_on_(c.physics.freeze_quiescent && c.droplet.enabled && c.droplet.speed > 0),
         quiet_speed_(c.physics.quiescent_speed_ratio * c.droplet.speed),
         quiet_time_(c.physics.quiescent_duration),
-        eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled) {
-    const double d = c.droplet.diameter;
-    half_[0] = 0.5 * (c.substrate.length > 0 ? c.substrate.length : 6 * d);
-    half_[1] = 0.5 * (c.substrate.width > 0 ? c.substrate.width : 6 * d);
-    top_ = c.physics.ejecta_height_ratio * d;
-  }
-
-  /// Time at which the quiescent splat was frozen (negative: not yet).
-  double frozenSince() const { return frozen_at_; }
+        eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled),
+        half_(substrateHalfExtent(c)), top_(c.physics.ejecta_height_ratio * c.droplet.diameter) {}
 
   bool hydrodynamicsStopped(const Context& ctx) const override {
     if (!heat_) return false;  // without a thermal limit there would be no dt at all
@@ -172,7 +167,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   double quiet_speed_, quiet_time_;
   double quiet_from_ = -1.0, frozen_at_ = -1.0;
   bool eject_;
-  double half_[2] = {0, 0}, top_ = 0.0;
+  std::array<double, 2> half_;  ///< the substrate's lateral half sizes (scene/SubstrateSlab.h)
+  double top_;
   int ejected_ = -1;
   ThermalFields f_;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The enthalpy phase rule (seed paper Eq. 13 with two specific heats, physics card item 3):
+// The enthalpy phase rule (seed paper Eq. 13 with two specific heats, docs/physics-models.md, "Decisions"):
 //   u = c_s T                          T < T_m          solid   (f = 0)
 //   u = c_s T_m + f L                  T = T_m          mushy   (0 <= f <= 1)
 //   u = c_s T_m + L + c_l (T - T_m)    T > T_m          liquid  (f = 1)
@@ -60,11 +60,6 @@ class EnthalpyRule {
 
   double solidusEnergy() const { return u_solidus_; }
   double liquidusEnergy() const { return u_liquidus_; }
-  double meltingTemperature() const { return tm_; }
-  double latentHeat() const { return latent_ ? L_ : 0.0; }
-  bool hasLatentHeat() const { return latent_; }
-  double solidSpecificHeat() const { return cs_; }
-  double liquidSpecificHeat() const { return cl_; }
 
  private:
   double cs_, cl_, tm_, L_;

@@ -5,7 +5,7 @@
 //   f_i = -sum_j (V_i phi_i + V_j phi_j) grad_i W_ij,  V = m/rho,  a_i = f_i/m_i.
 // Wall neighbours enter phi_i with the factor substrate.adhesion and take phi_j = phi_i.
 // epsilon is given directly or derived from material.surface_tension through the calibration
-// (physics card item 4: the potential is strongly repulsive at nearest neighbours, minimum at 1.12 s_r).
+// (docs/physics-models.md: the potential is strongly repulsive at nearest neighbours, minimum at 1.12 s_r).
 #include <cmath>
 #include <string>
 #include <vector>
@@ -29,7 +29,6 @@ class LennardJones final : public PhysicsModel<D, K> {
         st_(resolveSurfaceStrength(c, 0.0)) {}
 
   std::string name() const override { return "surface/lennard_jones"; }
-  const SurfaceStrength& strength() const { return st_; }
 
   void addForces(Context& ctx) override {
     auto& ps = ctx.particles;
@@ -61,7 +60,7 @@ class LennardJones final : public PhysicsModel<D, K> {
 
   DtLimit dtLimit(const Context& ctx) const override {
     if (!(st_.sigma > 0) || allFluidFrozen(ctx.particles)) return {"capillary", std::numeric_limits<double>::infinity()};
-    return {"capillary", coef_ * std::sqrt(rho0_ * h_ * h_ * h_ / (2.0 * kPi * st_.sigma))};
+    return {"capillary", capillaryDtLimit(coef_, rho0_, h_, st_.sigma)};
   }
 
  private:
