@@ -35,6 +35,8 @@ class CellGrid {
   }
   bool periodic(int axis) const { return periodic_[axis]; }
   bool anyPeriodic() const { return any_periodic_; }
+  double periodLength(int axis) const { return period_len_[axis]; }
+  double periodLow(int axis) const { return period_lo_[axis]; }
   double support() const { return support_; }
   /// Cells per kernel support along each axis (1: cells one support wide; 2: half as wide).
   int cellsPerSupport() const { return per_support_; }
