@@ -24,7 +24,7 @@ class LinearPairSpring : public MomentumTerm<D> {
     kernel_ = kernel;
   }
   void prepare(const MomentumInputs<D>&) {}
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+  void pair(const MomentumPair<D>& p, double&, VecD<D>& acc) const {
     if (!p.wall) acc += (coefficient * kernel_.W(p.r)) * p.d;
   }
   static constexpr double coefficient = 3.0e4;

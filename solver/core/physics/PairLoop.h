@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "common/Inline.h"
 #include "neighbour/NeighbourSearch.h"
 #include "particles/ParticleSet.h"
 
@@ -96,7 +97,7 @@ class PairLoop {
 
   /// body(pair) for every neighbour of i, in ascending index (fluid neighbours first).
   template <class Body>
-  void forEachNeighbour(std::size_t i, Body&& body) const {
+  SPLAT_INLINE void forEachNeighbour(std::size_t i, Body&& body) const {
     const std::uint32_t* nb = ns_.neighbours(i);
     const int cnt = ns_.count(i);
     const auto& grid = ns_.grid();

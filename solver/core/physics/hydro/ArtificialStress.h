@@ -26,10 +26,10 @@ class ArtificialStress : public MomentumTerm<D> {
       R_[j] = ps.p[j] < 0.0 ? -eps_ * ps.p[j] / (ps.rho[j] * ps.rho[j]) : 0.0;
     });
   }
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+  SPLAT_INLINE void pair(const MomentumPair<D>& p, double& s, VecD<D>&) const {
     const double f = kernel_.W(p.r) * inv_wdx_;
     const double f2 = f * f;
-    acc -= (p.mj * (R_[p.i] + R_[p.j]) * f2 * f2) * p.gradW;
+    s += (R_[p.i] + R_[p.j]) * f2 * f2;
   }
 
  private:

@@ -19,11 +19,10 @@ class ArtificialViscosity : public MomentumTerm<D> {
     eta2_ = 0.01 * h_ * h_;
   }
   void prepare(const MomentumInputs<D>&) {}
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+  SPLAT_INLINE void pair(const MomentumPair<D>& p, double& s, VecD<D>&) const {
     if (!(p.vr < 0.0)) return;
     const double muij = h_ * p.vr / (p.r2 + eta2_);
-    const double pi = (-alpha_ * c0_ * muij + beta_ * muij * muij) / (0.5 * (p.rhoi + p.rhoj));
-    acc -= (p.mj * pi) * p.gradW;
+    s += (-alpha_ * c0_ * muij + beta_ * muij * muij) / (0.5 * (p.rhoi + p.rhoj));
   }
 
  private:

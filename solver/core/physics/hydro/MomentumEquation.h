@@ -4,6 +4,7 @@
 // The terms are small types (MomentumTerm.h), each in a file named after its method; the case
 // turns each on or off (configure) and the pass folds over those that are on, so one pass serves
 // every combination. To add a term: write its file and add it to MomentumTerms below.
+#include <array>
 #include <tuple>
 #include <utility>
 
@@ -42,33 +43,33 @@ class MomentumEquationOf {
   /// a_i of every fluid particle.
   void evaluate(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, const MomentumInputs<D>& in) {
     std::apply([&](auto&... t) { ((t.on ? t.prepare(in) : void()), ...); }, terms_);
+    run(ps, loop, kernel, std::make_index_sequence<sizeof...(Terms)>{});
+  }
+
+ private:
+  template <std::size_t... I>
+  void run(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, std::index_sequence<I...>) const {
+    const std::array<bool, sizeof...(Terms)> on{std::get<I>(terms_).on...};  // hoisted out of the pair loop
     loop.forEachFluid([&](std::size_t i) {
-      MomentumPair<D> mp;
-      mp.i = i;
-      mp.vi = ps.v[i];
-      mp.rhoi = ps.rho[i];
-      mp.mui = ps.mu[i];
+      const Vec vi = ps.v[i];
+      const double rhoi = ps.rho[i], mui = ps.mu[i];
       Vec acc = gravity_;
-      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
-        mp.j = p.j;
-        mp.wall = p.wall;
-        mp.d = p.d;
-        mp.r2 = p.r2;
-        mp.r = p.r;
-        mp.F = kernel.gradFactor(p.r);
-        mp.gradW = mp.F * p.d;
-        mp.vij = mp.vi - (p.wall ? ps.vwall[p.j] : ps.v[p.j]);  // physical: walls at their prescribed speed
-        mp.vr = mp.vij.dot(p.d);
-        mp.rhoj = ps.rho[p.j];
-        mp.mj = ps.m[p.j];
-        std::apply([&](const auto&... t) { ((t.on ? t.pair(mp, acc) : void()), ...); }, terms_);
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) SPLAT_INLINE_LAMBDA {
+        const double F = kernel.gradFactor(p.r);
+        const Vec gradW = F * p.d;
+        const Vec vij = vi - (p.wall ? ps.vwall[p.j] : ps.v[p.j]);  // physical: walls at their prescribed speed
+        const MomentumPair<D> mp{i, p.j, p.wall, p.d, p.r2, p.r, F, gradW, vij, vij.dot(p.d),
+                                 vi, rhoi, ps.rho[p.j], ps.m[p.j], mui};
+        double s = 0.0;  // the terms of the form -m_j s grad_i W_ij share one vector update
+        ((on[I] ? std::get<I>(terms_).pair(mp, s, acc) : void()), ...);
+        acc -= (mp.mj * s) * gradW;
       });
-      std::apply([&](const auto&... t) { ((t.on ? t.particle(i, acc) : void()), ...); }, terms_);
+      ((on[I] ? std::get<I>(terms_).particle(i, acc) : void()), ...);
       ps.a[i] = acc;
     });
   }
 
- private:
+
   Vec gravity_ = Vec::Zero();
   std::tuple<Terms<D, K>...> terms_;
 };

@@ -4,12 +4,15 @@
 // type with
 //   void configure(const Case&, const TaitEos&, const K&)  -> sets `on` (the case selects it)
 //   void prepare(const MomentumInputs<D>&)                  -> per step, before the pair loop
-//   void pair(const MomentumPair<D>&, VecD<D>& acc) const   -> adds its acceleration of i by j
+//   void pair(const MomentumPair<D>&, double& s, VecD<D>& acc) const
+//                                                           -> adds its acceleration of i by j: to
+//      s, for a term of the form -m_j s grad_i W_ij (one shared vector update), or directly to acc
 //   void particle(std::size_t i, VecD<D>& acc) const        -> after the pairs (optional)
 // and is registered in MomentumEquation.h's term list.
 #include <cstdint>
 #include <vector>
 
+#include "common/Inline.h"
 #include "particles/ParticleSet.h"
 
 namespace splat {
@@ -40,7 +43,7 @@ struct MomentumInputs {
 template <int D>
 struct MomentumTerm {
   bool on = false;
-  void particle(std::size_t, VecD<D>&) const {}
+  SPLAT_INLINE void particle(std::size_t, VecD<D>&) const {}
 };
 
 }  // namespace splat

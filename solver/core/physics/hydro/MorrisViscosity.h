@@ -15,7 +15,7 @@ class MorrisViscosity : public MomentumTerm<D> {
     eta2_ = 0.01 * kernel.h() * kernel.h();
   }
   void prepare(const MomentumInputs<D>& in) { mu_ = in.ps.mu.data(); }
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+  SPLAT_INLINE void pair(const MomentumPair<D>& p, double&, VecD<D>& acc) const {
     if (p.wall) return;
     acc += (p.mj * (p.mui + mu_[p.j]) * p.F * p.r2 / ((p.r2 + eta2_) * p.rhoi * p.rhoj)) * p.vij;
   }

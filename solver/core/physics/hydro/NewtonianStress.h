@@ -46,7 +46,7 @@ class NewtonianStressViscosity : public MomentumTerm<D> {
     forEachParticle(0, static_cast<long>(ps.fluidCount()),
                     [&](std::size_t i) { tau_r2_[i] = tau[i] * (1.0 / (ps.rho[i] * ps.rho[i])); });
   }
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+  SPLAT_INLINE void pair(const MomentumPair<D>& p, double&, VecD<D>& acc) const {
     if (p.wall) return;
     acc += p.mj * ((tau_r2_[p.i] + tau_r2_[p.j]) * p.gradW);
   }

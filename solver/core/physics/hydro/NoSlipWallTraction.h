@@ -14,7 +14,7 @@ namespace splat {
 
 /// Acceleration of fluid particle i by no-slip wall particle j (vg = v_i - v_ghost,j).
 template <class Vec>
-Vec noSlipWallAcceleration(double mj, double mui, double F, double r2, double eta2, double rhoi, double rhoj,
+SPLAT_INLINE Vec noSlipWallAcceleration(double mj, double mui, double F, double r2, double eta2, double rhoi, double rhoj,
                            const Vec& vg) {
   return (mj * 2.0 * mui * F * r2 / ((r2 + eta2) * rhoi * rhoj)) * vg;
 }
@@ -27,7 +27,7 @@ class NoSlipWallTraction : public MomentumTerm<D> {
     eta2_ = 0.01 * kernel.h() * kernel.h();
   }
   void prepare(const MomentumInputs<D>& in) { v_ = in.ps.v.data(); }
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+  SPLAT_INLINE void pair(const MomentumPair<D>& p, double&, VecD<D>& acc) const {
     if (!p.wall) return;
     acc += noSlipWallAcceleration(p.mj, p.mui, p.F, p.r2, eta2_, p.rhoi, p.rhoj, VecD<D>(p.vi - v_[p.j]));
   }

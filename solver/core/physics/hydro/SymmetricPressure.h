@@ -22,9 +22,8 @@ class SymmetricPressure : public MomentumTerm<D> {
     pr2_.resize(ps.size());  // once per particle, not per pair
     forEachParticle(0, static_cast<long>(ps.size()), [&](std::size_t j) { pr2_[j] = ps.p[j] / (ps.rho[j] * ps.rho[j]); });
   }
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
-    const double s = p.wall ? std::max(pr2_[p.i], 0.0) + std::max(pr2_[p.j], 0.0) : pr2_[p.i] + pr2_[p.j];
-    acc -= (p.mj * s) * p.gradW;
+  SPLAT_INLINE void pair(const MomentumPair<D>& p, double& s, VecD<D>&) const {
+    s += p.wall ? std::max(pr2_[p.i], 0.0) + std::max(pr2_[p.j], 0.0) : pr2_[p.i] + pr2_[p.j];
   }
 
  private:

@@ -30,12 +30,12 @@ class WallRepulsion : public MomentumTerm<D> {
   }
   void setSubstrate(const SubstrateSlab<D>& slab) { slab_ = slab; }
   void prepare(const MomentumInputs<D>& in) { x_ = in.ps.x.data(); }
-  void pair(const MomentumPair<D>& p, VecD<D>& acc) const {
+  SPLAT_INLINE void pair(const MomentumPair<D>& p, double&, VecD<D>& acc) const {
     if (!p.wall || !(p.r < r0_)) return;
     const double q2 = r0_ * r0_ / p.r2, q4 = q2 * q2;
     acc += (strength_ * (q4 * q4 * q4 - q4) / p.r2) * p.d;
   }
-  void particle(std::size_t i, VecD<D>& acc) const {
+  SPLAT_INLINE void particle(std::size_t i, VecD<D>& acc) const {
     if (!slab_.enabled) return;
     const auto& x = x_[i];
     if (!(x[D - 1] < plane_r0_) || x[D - 1] < -slab_.depth) return;
