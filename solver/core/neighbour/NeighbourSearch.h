@@ -3,6 +3,7 @@
 // (fixed stride, canonical order: ascending index) rebuilt every step. Fluid particles see fluid and wall neighbours; wall particles
 // see fluid neighbours only, unless wall-wall pairs are requested (conducting substrate).
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -16,6 +17,8 @@ template <int D>
 class NeighbourSearch {
  public:
   using Vec = VecD<D>;
+  /// Most cell ranges one particle scans: fluid and wall blocks, (2 x 4 + 1)^D cells each.
+  static constexpr int kMaxRanges = 2 * (D == 2 ? 81 : 729);
 
   explicit NeighbourSearch(double support) : grid_(support) {}
 
@@ -63,43 +66,51 @@ class NeighbourSearch {
         const bool fluid = i < nf;
         const Vec xi = ps.x[i];
         const auto ci = grid_.coords(xi);
-        std::uint32_t* out = &list_[static_cast<std::size_t>(i) * stride_];
-        int k = 0;
-        auto scanRange = [&](const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& sorted,
-                             long first_cell, long last_cell) {
-          for (std::uint32_t s = start[first_cell]; s < start[last_cell + 1]; ++s) {
-            const std::uint32_t j = sorted[s];
-            if (j == static_cast<std::uint32_t>(i)) continue;
-            const Vec d = grid_.separation(xi, ps.x[j]);
-            if (d.squaredNorm() < s2) {
-              if (k < stride_) out[k] = j;
-              ++k;
-            }
-          }
-        };
-        // Rows of cells along axis 0 are consecutive in the sorted arrays: one scan per row
-        // ((2 reach + 1)^(D-1) rows) instead of one per cell, unless axis 0 is periodic. Fluid
-        // rows first, then wall rows: in a list of particles kept in cell order that is already
-        // ascending, and the sort below has little to do.
-        auto scanBlock = [&](const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& sorted) {
+        // The ranges of the sorted arrays to scan: rows of cells along axis 0 are consecutive, so
+        // one range per row ((2 reach + 1)^(D-1) rows) unless axis 0 is periodic (then one per
+        // cell). Fluid ranges first, then wall ranges: in a list of particles kept in cell order
+        // that is already ascending, and the sort below has little to do.
+        std::array<std::uint32_t, 2 * kMaxRanges> range;
+        int nr = 0;
+        auto collect = [&](const std::vector<std::uint32_t>& start) {
           forEachRow(reach, [&](const std::array<int, D>& off) {
             if (row0) {
               const long cell = grid_.neighbourCell(ci, off);
               if (cell < 0) return;
               const long first = cell - std::min(ci[0], reach), last = cell + std::min(n0 - 1 - ci[0], reach);
-              scanRange(start, sorted, first, last);
+              range[2 * nr] = start[first];
+              range[2 * nr + 1] = start[last + 1];
+              ++nr;
               return;
             }
             std::array<int, D> o = off;
             for (o[0] = -reach; o[0] <= reach; ++o[0]) {
               const long cell = grid_.neighbourCell(ci, o);
-              if (cell >= 0) scanRange(start, sorted, cell, cell);
+              if (cell < 0) continue;
+              range[2 * nr] = start[cell];
+              range[2 * nr + 1] = start[cell + 1];
+              ++nr;
             }
           });
         };
-        scanBlock(fluid_start_, fluid_sorted_);
-        if (fluid || wall_wall_) scanBlock(wall_start_, wall_sorted_);
-        if (k <= stride_) insertionSort(out, k);
+        collect(fluid_start_);
+        const int nr_fluid = nr;
+        if (fluid || wall_wall_) collect(wall_start_);
+        std::uint32_t* out = &list_[static_cast<std::size_t>(i) * stride_];
+        const int cap = stride_;
+        int k = 0;
+        for (int r = 0; r < nr; ++r) {
+          const std::uint32_t* sorted = r < nr_fluid ? fluid_sorted_.data() : wall_sorted_.data();
+          for (std::uint32_t q = range[2 * r]; q < range[2 * r + 1]; ++q) {
+            const std::uint32_t j = sorted[q];
+            const Vec d = grid_.separation(xi, ps.x[j]);
+            if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) {
+              if (k < cap) out[k] = j;
+              ++k;
+            }
+          }
+        }
+        if (k <= cap) insertionSort(out, k);
         count_[i] = k;
         worst = std::max(worst, k);
       }
