@@ -1,26 +1,22 @@
 #include "Calibration.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <array>
 #include <cmath>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
-#include <type_traits>
+#include <string>
 
 #include "common/Error.h"
-#include "kernel/CubicSpline.h"
-#include "kernel/WendlandC2.h"
-#include "kernel/WendlandC4.h"
+#include "kernel/KernelConstants.h"
 #include "physics/surface/PairForces.h"
-#include "sim/SphSolver.h"
+#include "physics/surface/SurfaceStrength.h"
+#include "sim/Simulation.h"
 
 namespace splat {
 
 namespace {
-
-constexpr double kPiC = 3.14159265358979323846;
 
 SurfaceTensionModel modelOf(const Case& c) {
   return c.physics.surface_tension == SurfaceTensionModel::None ? SurfaceTensionModel::PairwiseCosine
@@ -58,39 +54,22 @@ Case dropCase(const Case& base, double radius, double strength, const Calibratio
   return c;
 }
 
-/// Calls f(solver) with the SphSolver of the case's dimension and kernel.
-template <int D, class F>
-void withKernel(const Case& c, F&& f) {
-  switch (c.numerics.kernel) {
-    case KernelType::CubicSpline: { SphSolver<D, CubicSpline<D>> s(c); f(s); return; }
-    case KernelType::WendlandC2: { SphSolver<D, WendlandC2<D>> s(c); f(s); return; }
-    case KernelType::WendlandC4: { SphSolver<D, WendlandC4<D>> s(c); f(s); return; }
-  }
-}
-template <class F>
-void withSolver(const Case& c, F&& f) {
-  if (c.dimension == 2) return withKernel<2>(c, f);
-  if (c.dimension == 3) return withKernel<3>(c, f);
-  throw CaseError(c.source_file, 0, "dimension", "must be 2 or 3");
-}
+// Positions are in frame axes (Simulation::fluidSample): z is vertical, and 2D runs have y = 0.
 
 /// Centre of mass of the fluid particles (plain array: Eigen temporaries here trip GCC 12's
 /// -Wmaybe-uninitialized).
-template <class P>
-std::array<double, 3> centroid(const P& ps) {
+std::array<double, 3> centroid(const FluidSample& s) {
   std::array<double, 3> c{0, 0, 0};
-  const int D = static_cast<int>(ps.x[0].size());
-  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
-    for (int a = 0; a < D; ++a) c[a] += ps.x[i][a];
-  for (auto& v : c) v /= static_cast<double>(ps.fluidCount());
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int a = 0; a < 3; ++a) c[a] += s.positions[3 * i + a];
+  for (auto& v : c) v /= static_cast<double>(s.size());
   return c;
 }
 
 /// Offset of particle i from the point c.
-template <class P>
-std::array<double, 3> offset(const P& ps, std::size_t i, const std::array<double, 3>& c) {
+std::array<double, 3> offset(const FluidSample& s, std::size_t i, const std::array<double, 3>& c) {
   std::array<double, 3> d{0, 0, 0};
-  for (int a = 0; a < static_cast<int>(ps.x[i].size()); ++a) d[a] = ps.x[i][a] - c[a];
+  for (int a = 0; a < 3; ++a) d[a] = s.positions[3 * i + a] - c[a];
   return d;
 }
 inline double norm(const std::array<double, 3>& d) { return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]); }
@@ -100,29 +79,20 @@ inline double norm(const std::array<double, 3>& d) { return std::sqrt(d[0] * d[0
 double equivalentRadius(int D, std::size_t n, double dx, Lattice lattice) {
   const double V = std::pow(dx, D) * (lattice == Lattice::Square ? 1.0 : (D == 2 ? std::sqrt(3.0) / 2.0 : 1.0 / std::sqrt(2.0)));
   const double vol = static_cast<double>(n) * V;
-  return D == 2 ? std::sqrt(vol / kPiC) : std::cbrt(3.0 * vol / (4.0 * kPiC));
+  return D == 2 ? std::sqrt(vol / kPi) : std::cbrt(3.0 * vol / (4.0 * kPi));
 }
 
 double capillaryTime(const Case& c, double radius, double sigma) {
   return std::sqrt(c.material.density * radius * radius * radius / sigma);
 }
 
-template <class S>
-void advance(S& sim, double t) {
+void advance(Simulation& sim, double t) {
   sim.setStepLimit(t);
   while (sim.time() < t * (1 - 1e-12)) {
     sim.step();
     if (!std::isfinite(sim.lastDt()) || !(sim.lastDt() > 0))
       throw std::runtime_error("calibration run went unstable at t = " + std::to_string(sim.time()));
   }
-}
-
-double sigmaEstimate(const Case& c, double strength) {
-  const double dx = c.numerics.spacing;
-  if (modelOf(c) == SurfaceTensionModel::PairwiseCosine)
-    return strength * cosineContinuumSigma(c.dimension, c.physics.lj_cutoff_ratio * c.smoothingLength(), dx);
-  if (modelOf(c) == SurfaceTensionModel::Csf) return strength;  // its strength is sigma itself
-  return strength / std::pow(dx, c.dimension - 1);  // LJ: dimensional guess only
 }
 
 }  // namespace
@@ -135,135 +105,130 @@ double rayleighOmega(int dimension, int n, double sigma, double rho, double radi
 LaplaceSample measureStaticDrop(const Case& base, double radius, double strength, const CalibrationSettings& s) {
   Case c = dropCase(base, radius, strength, s);
   c.material.viscosity *= s.settle_viscosity_factor;
-  const double tc = capillaryTime(c, radius, std::max(sigmaEstimate(c, strength), 1e-6));
+  const double tc = capillaryTime(c, radius, std::max(estimatedSigma(c, strength), 1e-6));
   LaplaceSample out;
-  withSolver(c, [&](auto& sim) {
-    const auto& ps = sim.particles();
-    out.radius = equivalentRadius(c.dimension, ps.fluidCount(), c.numerics.spacing, c.droplet.lattice);
-    advance(sim, s.settle_times * tc);
-    const double t_end = (s.settle_times + s.average_times) * tc;
-    double sw = 0, sp = 0, sp2 = 0;
-    const bool cosine = modelOf(c) == SurfaceTensionModel::PairwiseCosine;
-    const double range = c.physics.lj_cutoff_ratio * c.smoothingLength();
-    const auto& ns = sim.search();
-    while (sim.time() < t_end * (1 - 1e-12)) {
-      sim.setStepLimit(t_end);
-      sim.step();
-      const auto ctr = centroid(ps);
-      double p = 0;
-      long n = 0;
-      for (std::size_t i = 0; i < ps.fluidCount(); ++i)
-        if (norm(offset(ps, i, ctr)) < 0.5 * out.radius) {
-          // Mechanical pressure = EOS pressure + the pair force's own virial,
-          // sum_j F_ij . x_ij / (2 D V_i) (Irving-Kirkwood): the lattice pressure the pair force
-          // induces in the EOS is cancelled by its virial, and what remains is the capillary jump.
-          double vir = 0;
-          if (cosine) {
-            const std::uint32_t* nb = ns.neighbours(i);
-            for (int k = 0; k < ns.count(i); ++k) {
-              const double r = ns.grid().separation(ps.x[i], ps.x[nb[k]]).norm();
-              if (r < range) vir += strength * cosinePairForce(r, range) * r;
-            }
-            vir *= ps.rho[i] / (2.0 * c.dimension * ps.m[i]);
-          }
-          p += ps.p[i] + vir;
-          ++n;
-        }
-      if (n == 0) continue;
-      p /= static_cast<double>(n);
-      if (!std::isfinite(p)) throw std::runtime_error("calibration drop went unstable");
-      const double w = sim.lastDt();
-      sw += w;
-      sp += w * p;
-      sp2 += w * p * p;
-    }
-    out.pressure = sp / sw;
-    out.spread = std::sqrt(std::max(0.0, sp2 / sw - out.pressure * out.pressure));
-    out.steps = sim.stepCount();
-  });
+  const std::unique_ptr<Simulation> sim = makeSimulation(c);
+  const std::size_t n_fluid = sim->fluidSample().size();
+  out.radius = equivalentRadius(c.dimension, n_fluid, c.numerics.spacing, c.droplet.lattice);
+  advance(*sim, s.settle_times * tc);
+  const double t_end = (s.settle_times + s.average_times) * tc;
+  double sw = 0, sp = 0, sp2 = 0;
+  // Mechanical pressure = EOS pressure + the pairwise-cosine force's own virial (its field
+  // PairVirialPressure, PairwiseCosine.h): the lattice pressure the pair force induces in the EOS
+  // is cancelled by its virial, and what remains is the capillary jump. CSF and LJ: EOS pressure.
+  const bool cosine = modelOf(c) == SurfaceTensionModel::PairwiseCosine;
+  std::vector<std::string> fields{"Pressure"};
+  if (cosine) fields.push_back(kPairVirialPressureField);
+  while (sim->time() < t_end * (1 - 1e-12)) {
+    sim->setStepLimit(t_end);
+    sim->step();
+    const FluidSample fs = sim->fluidSample(fields);
+    const std::vector<double>& eos = fs.fields[0];
+    const auto ctr = centroid(fs);
+    double p = 0;
+    long n = 0;
+    for (std::size_t i = 0; i < fs.size(); ++i)
+      if (norm(offset(fs, i, ctr)) < 0.5 * out.radius) {
+        p += eos[i] + (cosine ? fs.fields[1][i] : 0.0);
+        ++n;
+      }
+    if (n == 0) continue;
+    p /= static_cast<double>(n);
+    if (!std::isfinite(p)) throw std::runtime_error("calibration drop went unstable");
+    const double w = sim->lastDt();
+    sw += w;
+    sp += w * p;
+    sp2 += w * p * p;
+  }
+  out.pressure = sp / sw;
+  out.spread = std::sqrt(std::max(0.0, sp2 / sw - out.pressure * out.pressure));
+  out.steps = sim->stepCount();
   return out;
 }
 
 ModeTwoResult measureModeTwo(const Case& base, double radius, double strength, const CalibrationSettings& s,
                              std::ostream* log) {
   Case c = dropCase(base, radius, strength, s);
-  const double sigma = s.target_sigma > 0 ? s.target_sigma : sigmaEstimate(c, strength);
+  const double sigma = s.target_sigma > 0 ? s.target_sigma : estimatedSigma(c, strength);
   const double mu = c.material.viscosity;
   c.material.viscosity *= s.settle_viscosity_factor;  // settle the lattice first (its own modes)
   ModeTwoResult out;
-  withSolver(c, [&](auto& sim) {
-    auto& ps = sim.particles();
-    const int D = c.dimension;
-    const double R = equivalentRadius(D, ps.fluidCount(), c.numerics.spacing, c.droplet.lattice);
-    const double omega = rayleighOmega(D, 2, sigma, c.material.density, R);
-    const double T = 2 * kPiC / omega;
-    out.radius = R;
-    out.rayleigh_period = T;
-    advance(sim, s.settle_times * capillaryTime(c, R, sigma));
-    const double t0 = sim.time();
-    const double A = s.amplitude * omega;  // surface speed eps R omega of the mode
-    const auto ctr = centroid(ps);
+  const std::unique_ptr<Simulation> sim = makeSimulation(c);
+  const int D = c.dimension;
+  const double R = equivalentRadius(D, sim->fluidSample().size(), c.numerics.spacing, c.droplet.lattice);
+  const double omega = rayleighOmega(D, 2, sigma, c.material.density, R);
+  const double T = 2 * kPi / omega;
+  out.radius = R;
+  out.rayleigh_period = T;
+  advance(*sim, s.settle_times * capillaryTime(c, R, sigma));
+  const double t0 = sim->time();
+  const double A = s.amplitude * omega;  // surface speed eps R omega of the mode
+  {
+    const FluidSample fs = sim->fluidSample();
+    const auto ctr = centroid(fs);
     // Mode-2 potential flow on the settled drop, real viscosity from here on:
     // 2D v = A (x, -z); 3D v = A (-x/2, -y/2, z) (radial surface speed A R P2(cos theta)).
-    for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
-      const auto d = offset(ps, i, ctr);
-      ps.mu[i] = mu;
+    std::vector<double> v(3 * fs.size(), 0.0);
+    for (std::size_t i = 0; i < fs.size(); ++i) {
+      const auto d = offset(fs, i, ctr);
+      double* vi = &v[3 * i];
       if (D == 2) {
-        ps.v[i][0] = A * d[0];
-        ps.v[i][D - 1] = -A * d[D - 1];
+        vi[0] = A * d[0];
       } else {
-        for (int a = 0; a < D - 1; ++a) ps.v[i][a] = -0.5 * A * d[a];
-        ps.v[i][D - 1] = A * d[D - 1];
+        for (int a = 0; a < 2; ++a) vi[a] = -0.5 * A * d[a];
       }
+      vi[2] = (D == 2 ? -A : A) * d[2];
     }
-    sim.refresh();
-    // Q = <x^2 - z^2> (2D), <z^2 - (x^2 + y^2)/2> (3D): starts at its equilibrium value with the
-    // largest rate, so its crossings of Q(t0) are half a period apart.
-    auto moment = [&] {
-      const auto cc = centroid(ps);
-      double q = 0;
-      for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
-        const auto d = offset(ps, i, cc);
-        double lat = 0;
-        for (int a = 0; a < D - 1; ++a) lat += d[a] * d[a];
-        q += D == 2 ? lat - d[D - 1] * d[D - 1] : d[D - 1] * d[D - 1] - 0.5 * lat;
-      }
-      return q / static_cast<double>(ps.fluidCount());
-    };
-    const double q0 = moment();
-    std::vector<double> ts{t0}, qs{0.0};
-    const int samples = static_cast<int>(std::lround(150 * s.oscillation_periods));  // 240 at 1.6 periods
-    for (int k = 1; k <= samples; ++k) {
-      advance(sim, t0 + k * s.oscillation_periods * T / samples);
-      ts.push_back(sim.time());
-      qs.push_back(moment() - q0);
+    sim->setFluidMotion(v, mu);
+  }
+  // Q = <x^2 - z^2> (2D), <z^2 - (x^2 + y^2)/2> (3D): starts at its equilibrium value with the
+  // largest rate, so its crossings of Q(t0) are half a period apart.
+  auto moment = [&] {
+    const FluidSample fs = sim->fluidSample();
+    const auto cc = centroid(fs);
+    double q = 0;
+    for (std::size_t i = 0; i < fs.size(); ++i) {
+      const auto d = offset(fs, i, cc);
+      double lat = 0;
+      for (int a = 0; a < D - 1; ++a) lat += d[a] * d[a];
+      q += D == 2 ? lat - d[2] * d[2] : d[2] * d[2] - 0.5 * lat;
     }
-    // Crossings with hysteresis: the lattice adds a small fast ringing that crosses zero several
-    // times near each true crossing; a crossing counts once |Q| has passed 30 % of its largest
-    // excursion on the other side, and its time is the last zero crossing before that.
-    double amp = 0;
-    for (double q : qs) amp = std::max(amp, std::abs(q));
-    std::vector<double> cross;
-    int state = 0;
-    double last_zero = t0;
-    for (std::size_t k = 1; k < qs.size(); ++k) {
-      if (qs[k - 1] * qs[k] < 0)
-        last_zero = ts[k - 1] + (ts[k] - ts[k - 1]) * qs[k - 1] / (qs[k - 1] - qs[k]);
-      const int now = qs[k] > 0.3 * amp ? 1 : (qs[k] < -0.3 * amp ? -1 : 0);
-      if (now != 0 && now != state) {
-        if (state != 0) cross.push_back(last_zero);
-        state = now;
-      }
+    return q / static_cast<double>(fs.size());
+  };
+  const double q0 = moment();
+  std::vector<double> ts{t0}, qs{0.0};
+  const int samples = static_cast<int>(std::lround(150 * s.oscillation_periods));  // 240 at 1.6 periods
+  for (int k = 1; k <= samples; ++k) {
+    advance(*sim, t0 + k * s.oscillation_periods * T / samples);
+    ts.push_back(sim->time());
+    qs.push_back(moment() - q0);
+  }
+  // Crossings with hysteresis: the lattice adds a small fast ringing that crosses zero several
+  // times near each true crossing; a crossing counts once |Q| has passed 30 % of its largest
+  // excursion on the other side, and its time is the last zero crossing before that.
+  double amp = 0;
+  for (double q : qs) amp = std::max(amp, std::abs(q));
+  std::vector<double> cross;
+  int state = 0;
+  double last_zero = t0;
+  for (std::size_t k = 1; k < qs.size(); ++k) {
+    if (qs[k - 1] * qs[k] < 0)
+      last_zero = ts[k - 1] + (ts[k] - ts[k - 1]) * qs[k - 1] / (qs[k - 1] - qs[k]);
+    const int now = qs[k] > 0.3 * amp ? 1 : (qs[k] < -0.3 * amp ? -1 : 0);
+    if (now != 0 && now != state) {
+      if (state != 0) cross.push_back(last_zero);
+      state = now;
     }
-    if (log) {
-      *log << "  mode 2: R = " << R * 1e6 << " um, Rayleigh period " << T * 1e6 << " us, crossings at";
-      for (double e : cross) *log << " " << (e - t0) * 1e6;
-      *log << " us after the kick\n";
-    }
-    // The crossings at T/2, T, 3T/2 (the first one is t0 itself and is not recorded).
-    if (cross.size() >= 2) out.period = 2.0 * (cross.back() - cross.front()) / static_cast<double>(cross.size() - 1);
-    else if (cross.size() == 1) out.period = 2.0 * (cross.front() - t0);
-  });
+  }
+  if (log) {
+    *log << "  mode 2: R = " << R * 1e6 << " um, Rayleigh period " << T * 1e6 << " us, crossings at";
+    for (double e : cross) *log << " " << (e - t0) * 1e6;
+    *log << " us after the kick\n";
+  }
+  // The crossings at T/2, T, 3T/2 (the first one is t0 itself and is not recorded).
+  if (cross.size() >= 2)
+    out.period = 2.0 * (cross.back() - cross.front()) / static_cast<double>(cross.size() - 1);
+  else if (cross.size() == 1) out.period = 2.0 * (cross.front() - t0);
   return out;
 }
 
@@ -276,36 +241,36 @@ double measureContactAngle(const Case& base, double radius, double strength, con
   c.substrate.width = 8.0 * radius;
   c.droplet.gap = 0.5 * c.numerics.spacing;
   c.material.viscosity *= s.settle_viscosity_factor;
-  const double tc = capillaryTime(c, radius, std::max(sigmaEstimate(c, strength), 1e-6));
+  const double tc = capillaryTime(c, radius, std::max(estimatedSigma(c, strength), 1e-6));
   double angle = -1.0;
-  withSolver(c, [&](auto& sim) {
-    const auto& ps = sim.particles();
-    const int D = c.dimension;
-    const double dx = c.numerics.spacing;
-    const double t_end = (s.settle_times + s.average_times) * tc;
-    advance(sim, s.settle_times * tc);
-    double sum = 0;
-    int n = 0;
-    for (int k = 1; k <= 10; ++k) {
-      advance(sim, s.settle_times * tc + k * (t_end - s.settle_times * tc) / 10);
-      const auto ctr = centroid(ps);
-      double top = -1e300, base_r = 0;
-      for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
-        top = std::max(top, ps.x[i][D - 1]);
-        if (ps.x[i][D - 1] < dx) {
-          double r2 = 0;
-          for (int a = 0; a < D - 1; ++a) r2 += (ps.x[i][a] - ctr[a]) * (ps.x[i][a] - ctr[a]);
-          base_r = std::max(base_r, std::sqrt(r2));
-        }
-      }
-      const double H = top + 0.5 * dx, b = base_r + 0.5 * dx;
-      if (base_r > 0) {
-        sum += 2.0 * std::atan(H / b) * 180.0 / kPiC;
-        ++n;
+  const std::unique_ptr<Simulation> sim = makeSimulation(c);
+  const int D = c.dimension;
+  const double dx = c.numerics.spacing;
+  const double t_end = (s.settle_times + s.average_times) * tc;
+  advance(*sim, s.settle_times * tc);
+  double sum = 0;
+  int n = 0;
+  for (int k = 1; k <= 10; ++k) {
+    advance(*sim, s.settle_times * tc + k * (t_end - s.settle_times * tc) / 10);
+    const FluidSample fs = sim->fluidSample();
+    const auto ctr = centroid(fs);
+    double top = -1e300, base_r = 0;
+    for (std::size_t i = 0; i < fs.size(); ++i) {
+      const double* x = &fs.positions[3 * i];
+      top = std::max(top, x[2]);
+      if (x[2] < dx) {
+        double r2 = 0;
+        for (int a = 0; a < D - 1; ++a) r2 += (x[a] - ctr[a]) * (x[a] - ctr[a]);
+        base_r = std::max(base_r, std::sqrt(r2));
       }
     }
-    if (n) angle = sum / n;
-  });
+    const double H = top + 0.5 * dx, b = base_r + 0.5 * dx;
+    if (base_r > 0) {
+      sum += 2.0 * std::atan(H / b) * 180.0 / kPi;
+      ++n;
+    }
+  }
+  if (n) angle = sum / n;
   return angle;
 }
 
@@ -320,7 +285,7 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
   const SurfaceTensionModel model = modelOf(base);
   Case probe = base;
   probe.physics.surface_tension = model;
-  const double trial = s.target_sigma / sigmaEstimate(probe, 1.0);
+  const double trial = s.target_sigma / estimatedSigma(probe, 1.0);
   const double k = D == 2 ? 1.0 : 2.0;
 
   CalibrationResult res;
@@ -332,7 +297,7 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
   r.cutoff_ratio = base.physics.lj_cutoff_ratio;
   r.sigma_ratio = base.physics.lj_sigma_ratio;
   r.spacing = dx;
-  r.spacing_exponent = model == SurfaceTensionModel::PairwiseCosine ? D - 2.0 : (model == SurfaceTensionModel::Csf ? 0.0 : D - 1.0);
+  r.spacing_exponent = strengthSpacingExponent(model, D);
   r.strength = trial;
   log << "calibrating " << r.model << " in " << D << "D, kernel " << r.kernel << ", h/dx " << r.smoothing_ratio
       << ", cut-off " << r.cutoff_ratio << " h, dx " << dx * 1e6 << " um, c0 " << s.sound_speed
@@ -365,7 +330,7 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
   }
   log << "  fit: p0 = " << res.p0 << " Pa, sigma = " << sigma_trial << " N/m at strength " << trial
       << " -> C = sigma/strength = " << r.sigma_per_strength << " (continuum estimate "
-      << sigmaEstimate(probe, 1.0) << "), worst fit residual " << 100 * worst << " %\n";
+      << estimatedSigma(probe, 1.0) << "), worst fit residual " << 100 * worst << " %\n";
 
   // Check at the target sigma and a radius between the fitted ones.
   const double s_target = s.target_sigma / r.sigma_per_strength;

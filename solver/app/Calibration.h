@@ -12,6 +12,9 @@
 //     omega^2 = n(n^2 - 1) sigma/(rho R^3) (2D), n(n - 1)(n + 2) sigma/(rho R^3) (3D), n = 2.
 //  3. Contact angle: a drop at rest on the substrate with substrate.adhesion; spherical cap
 //     tan(theta/2) = height / base half-width.
+// Each drop runs the real solver through the dimension-erased Simulation (makeSimulation) and reads
+// the fluid through Simulation::fluidSample; the physics it needs (the pair virial, a model's
+// a-priori sigma and spacing exponent) lives with the models (PairwiseCosine.h, SurfaceStrength.h).
 #include <iosfwd>
 #include <vector>
 

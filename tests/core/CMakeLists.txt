@@ -4,6 +4,7 @@ splat_gtest(splat_core_tests LABEL unit SOURCES
   NeighbourSearchTest.cpp
   SceneTest.cpp
   InstabilityTest.cpp
+  FluidSampleTest.cpp
 )
 
 # One thread (so no thread waits at a barrier): the validation scenes are small (0.7k-4k particles),

@@ -3,6 +3,7 @@
 // makeSimulation() picks the dimension and kernel from the case.
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,16 @@ struct RunEstimate {
   double memory_bytes = 0.0;
 };
 
+/// A read-only copy of the fluid particles for drivers that measure a run (the calibration, tests),
+/// in storage order (which changes on each re-sort: numerics.reorder_interval).
+struct FluidSample {
+  /// 3 per particle, frame axes (x, y, z) as in frame(): 2D runs (internal (x, z)) have y = 0.
+  std::vector<double> positions;
+  /// One array per requested field name, one value per particle, in the same order.
+  std::vector<std::vector<double>> fields;
+  std::size_t size() const { return positions.size() / 3; }
+};
+
 class Simulation {
  public:
   virtual ~Simulation() = default;
@@ -52,6 +63,20 @@ class Simulation {
   virtual RunEstimate estimate() const = 0;
   /// Pair interactions evaluated so far (benchmarks).
   virtual double pairEvaluations() const { return 0.0; }
+  /// The fluid particles' positions and the named scalar per-particle fields: "Pressure",
+  /// "Density", "Mass" (frame-contract names) or a field a model registered (e.g. the
+  /// pairwise-cosine model's "PairVirialPressure"). Throws std::invalid_argument for an unknown name.
+  virtual FluidSample fluidSample(const std::vector<std::string>& fields = {}) const {
+    (void)fields;
+    throw std::logic_error("this Simulation has no particles to sample");
+  }
+  /// Gives the fluid particles these velocities (3 per particle, frame axes, the order of
+  /// fluidSample(); 2D ignores y) and the dynamic viscosity mu, then recomputes the forces of the
+  /// new state: a driver starting a motion from a settled drop (the calibration's mode-2 kick).
+  virtual void setFluidMotion(const std::vector<double>& velocities, double mu) {
+    (void)velocities, (void)mu;
+    throw std::logic_error("this Simulation has no particles to set in motion");
+  }
 
  protected:
   double step_limit_ = 1e300;

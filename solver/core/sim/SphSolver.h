@@ -40,6 +40,8 @@ class SphSolver final : public Simulation {
   DtStatistics dtStatistics() const override { return control_.statistics(); }
   RunEstimate estimate() const override;
   double pairEvaluations() const override { return pair_evaluations_; }
+  FluidSample fluidSample(const std::vector<std::string>& fields = {}) const override;
+  void setFluidMotion(const std::vector<double>& velocities, double mu) override;
 
   // For tests and the benchmark driver.
   const ParticleSet<D>& particles() const { return ps_; }

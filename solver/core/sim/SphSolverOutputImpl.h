@@ -1,6 +1,8 @@
 #pragma once
-// Frames, diagnostics and estimates of SphSolver<D, K> (frame contract: docs/output-format.md).
+// Frames, diagnostics and estimates of SphSolver<D, K> (frame contract: docs/output-format.md), and
+// the fluid sample / motion access of drivers (Simulation::fluidSample, setFluidMotion).
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/SphSolver.h"
 
@@ -99,6 +101,43 @@ Frame SphSolver<D, K>::frame() const {
     if (a.name == "Step") a.type = ArrayType::Int64;
     else if (a.name == "Dimension") a.type = ArrayType::Int32;
   return f;
+}
+
+template <int D, class K>
+FluidSample SphSolver<D, K>::fluidSample(const std::vector<std::string>& fields) const {
+  const std::size_t nf = ps_.fluidCount();
+  FluidSample s;
+  s.positions.resize(3 * nf);
+  for (std::size_t i = 0; i < nf; ++i) toFrame<D>(ps_.x[i], &s.positions[3 * i]);
+  for (const std::string& name : fields) {
+    const std::vector<double>* src = nullptr;
+    if (name == "Pressure") src = &ps_.p;
+    else if (name == "Density") src = &ps_.rho;
+    else if (name == "Mass") src = &ps_.m;
+    else {
+      const int k = ps_.fields.find(name);
+      if (k < 0 || ps_.fields[k].components != 1)
+        throw std::invalid_argument("fluidSample: no scalar per-particle field '" + name + "'");
+      src = &ps_.fields.values(k);
+    }
+    s.fields.emplace_back(src->begin(), src->begin() + static_cast<std::ptrdiff_t>(nf));
+  }
+  return s;
+}
+
+template <int D, class K>
+void SphSolver<D, K>::setFluidMotion(const std::vector<double>& velocities, double mu) {
+  const std::size_t nf = ps_.fluidCount();
+  if (velocities.size() != 3 * nf)
+    throw std::invalid_argument("setFluidMotion: " + std::to_string(velocities.size()) +
+                                " velocities for " + std::to_string(nf) + " fluid particles (3 each)");
+  for (std::size_t i = 0; i < nf; ++i) {
+    const double* v = &velocities[3 * i];
+    if constexpr (D == 2) ps_.v[i] << v[0], v[2];  // frame (x, y, z) -> internal (x, z)
+    else ps_.v[i] << v[0], v[1], v[2];
+    ps_.mu[i] = mu;
+  }
+  refresh();
 }
 
 template <int D, class K>

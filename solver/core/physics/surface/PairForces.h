@@ -14,6 +14,10 @@
 
 namespace splat {
 
+/// The per-particle field of the pairwise-cosine model's virial pressure correction, Pa
+/// (PairwiseCosine.h): the mechanical pressure is the EOS pressure plus it.
+inline constexpr const char* kPairVirialPressureField = "PairVirialPressure";
+
 /// Signed magnitude of the pairwise-cosine force per unit strength (positive: repulsive).
 inline double cosinePairForce(double r, double range) {
   return r < range ? std::cos(1.5 * kPi * r / range) : 0.0;

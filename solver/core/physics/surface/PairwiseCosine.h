@@ -3,6 +3,10 @@
 // alternative to the study's LJ force: a_i += (1/m_i) sum_j s_ij cos(3 pi r/(2R)) x_ij/r, r < R,
 // with s_ij = s between fluid particles and adhesion x s between fluid and wall (substrate.adhesion
 // sets the wetting). Momentum-conserving between fluid particles.
+// Its mechanical pressure correction, the field "PairVirialPressure" (kPairVirialPressureField, not
+// exported): the pair force's own virial (Irving-Kirkwood) p_vir,i = rho_i/(2 D m_i) sum_j F_ij . x_ij.
+// The force puts a lattice pressure into the EOS pressure that its virial cancels, so the
+// mechanical pressure p + p_vir carries the capillary jump (the calibration, solver/app/Calibration.h).
 #include <cmath>
 #include <string>
 
@@ -30,14 +34,21 @@ class PairwiseCosine final : public PhysicsModel<D, K> {
   std::string name() const override { return "surface/pairwise_cosine"; }
   const SurfaceStrength& strength() const { return st_; }
 
+  void initialise(Context& ctx) override {
+    const bool exported = false;  // a diagnostic of the calibration, not part of the frame contract
+    virial_ = ctx.particles.addField(kPairVirialPressureField, 0.0, 1, ArrayType::Float64, exported);
+  }
+
   void addForces(Context& ctx) override {
     auto& ps = ctx.particles;
     const long nf = static_cast<long>(ps.fluidCount());
     const auto& grid = ctx.search.grid();
     const double s = st_.strength, R = range_, R2 = R * R;
+    auto& virial = ps.fields.values(virial_);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nf; ++i) {
       Vec f = Vec::Zero();
+      double vir = 0.0;  // sum_j F_ij . x_ij
       const std::uint32_t* nb = ctx.search.neighbours(i);
       const int cnt = ctx.search.count(i);
       for (int k = 0; k < cnt; ++k) {
@@ -47,9 +58,12 @@ class PairwiseCosine final : public PhysicsModel<D, K> {
         if (r2 >= R2) continue;
         const double r = std::sqrt(r2);
         const double sij = static_cast<long>(j) >= nf ? adhesion_ * s : s;
-        f += (sij * cosinePairForce(r, R) / r) * d;
+        const double F = sij * cosinePairForce(r, R);
+        f += (F / r) * d;
+        vir += F * r;
       }
       ps.a[i] += f / ps.m[i];
+      virial[i] = vir * (ps.rho[i] / (2.0 * D * ps.m[i]));
     }
   }
 
@@ -61,6 +75,7 @@ class PairwiseCosine final : public PhysicsModel<D, K> {
  private:
   double range_, adhesion_, coef_, rho0_, h_;
   SurfaceStrength st_;
+  int virial_ = -1;  ///< field index of kPairVirialPressureField
 };
 
 }  // namespace splat

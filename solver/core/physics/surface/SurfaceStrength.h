@@ -4,12 +4,15 @@
 //    calibration when there is one, else from the continuum estimate, else unknown);
 //  - calibrated: material.surface_tension / C, C from physics.calibration_file (CalibrationFile.h)
 //    at the case's spacing, or, without a file, the model's continuum estimate where it has one.
+// Also each model's a-priori sigma(strength) and the spacing scaling of its C (used by the calibration).
+#include <cmath>
 #include <string>
 
 #include "case/Case.h"
 #include "common/Error.h"
 #include "particles/ParticleSet.h"
 #include "physics/surface/CalibrationFile.h"
+#include "physics/surface/PairForces.h"
 
 namespace splat {
 
@@ -25,6 +28,37 @@ bool allFluidFrozen(const ParticleSet<D>& ps) {
   for (std::size_t i = 0; i < ps.fluidCount(); ++i)
     if (!ps.frozen[i]) return false;
   return true;
+}
+
+/// The surface tension (N/m) that `strength` gives before any calibration, by the case's model
+/// (physics.surface_tension): pairwise cosine, its continuum estimate (PairForces.h); CSF, the
+/// strength itself (it is sigma); Lennard-Jones, strength/dx^(D-1), a dimensional guess only (the
+/// model has no continuum estimate: LennardJones.h). 0 without a model. For trial strengths and
+/// capillary time scales, not for the force.
+inline double estimatedSigma(const Case& c, double strength) {
+  const double dx = c.numerics.spacing;
+  switch (c.physics.surface_tension) {
+    case SurfaceTensionModel::PairwiseCosine:
+      return strength *
+             cosineContinuumSigma(c.dimension, c.physics.lj_cutoff_ratio * c.smoothingLength(), dx);
+    case SurfaceTensionModel::Csf: return strength;
+    case SurfaceTensionModel::LennardJones: return strength / std::pow(dx, c.dimension - 1);
+    case SurfaceTensionModel::None: break;
+  }
+  return 0.0;
+}
+
+/// The exponent of C = sigma/strength's scaling with the spacing, C(dx) = C(dx_c) (dx_c/dx)^e
+/// (CalibrationFile.h), from dimensional analysis of the pair force: D - 2 for the cosine force
+/// (a force), D - 1 for the LJ energy; 0 for CSF (its strength is sigma at every spacing).
+inline double strengthSpacingExponent(SurfaceTensionModel m, int dimension) {
+  switch (m) {
+    case SurfaceTensionModel::PairwiseCosine: return dimension - 2.0;
+    case SurfaceTensionModel::LennardJones: return dimension - 1.0;
+    case SurfaceTensionModel::Csf:
+    case SurfaceTensionModel::None: break;
+  }
+  return 0.0;
 }
 
 /// continuum_C: sigma per unit strength from theory (0 when the model has none).
