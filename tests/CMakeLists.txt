@@ -8,3 +8,14 @@ endif()
 add_subdirectory(core)
 add_subdirectory(thermal)
 add_subdirectory(bench)
+
+# The C++ sources follow the repository's .clang-format files (root: Google, 110 columns;
+# vtkfilters/SplatFilters: VTK's style). Registered where clang-format is installed.
+find_program(SPLAT_CLANG_FORMAT NAMES clang-format clang-format-14)
+find_program(SPLAT_GIT NAMES git)
+if(SPLAT_CLANG_FORMAT AND SPLAT_GIT AND EXISTS "${SPLAT_SOURCE_DIR}/.git")
+  add_test(NAME Format.SourcesFollowClangFormat
+           COMMAND sh -c "'${SPLAT_GIT}' ls-files '*.h' '*.cpp' '*.cxx' | xargs '${SPLAT_CLANG_FORMAT}' --dry-run --Werror"
+           WORKING_DIRECTORY "${SPLAT_SOURCE_DIR}")
+  set_tests_properties(Format.SourcesFollowClangFormat PROPERTIES LABELS unit)
+endif()

@@ -4,8 +4,8 @@
 #include <sys/resource.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -69,8 +69,10 @@ BenchResult runOne(const Case& c, const std::string& scene, int threads, long st
 }  // namespace
 
 std::string benchCasePath(const BenchOptions& o, const std::string& scene) {
-  if (scene != "2d" && scene != "3d") throw std::invalid_argument("bench scene must be 2d or 3d, got " + scene);
-  const std::string dir = o.case_dir.empty() ? std::string(SPLAT_SOURCE_DIR) + "/cases/validation" : o.case_dir;
+  if (scene != "2d" && scene != "3d")
+    throw std::invalid_argument("bench scene must be 2d or 3d, got " + scene);
+  const std::string dir =
+      o.case_dir.empty() ? std::string(SPLAT_SOURCE_DIR) + "/cases/validation" : o.case_dir;
   return dir + "/dambreak-" + scene + ".toml";
 }
 
@@ -85,7 +87,8 @@ std::vector<BenchResult> runBenchmark(const BenchOptions& o, std::ostream& log) 
       const auto& r = out.back();
       log << "bench " << scene << ": " << r.particles << " particles, " << t << " thread(s), " << steps
           << " steps in " << std::fixed << std::setprecision(2) << r.wall_s << " s: " << std::setprecision(3)
-          << r.particle_steps_per_s / 1e6 << " M particle-steps/s\n" << std::defaultfloat;
+          << r.particle_steps_per_s / 1e6 << " M particle-steps/s\n"
+          << std::defaultfloat;
     }
   }
   return out;
@@ -98,7 +101,8 @@ void printBenchTable(std::ostream& out, const std::vector<BenchResult>& r) {
                 "Mpairs/s", "nbrs", "rss[B/p]", "model[B/p]", "load");
   out << line;
   for (const auto& x : r) {
-    std::snprintf(line, sizeof line, "%-5s %-12s %7d %9ld %7ld %8.2f %8.2f %11.3f %11.3f %9.2f %6.1f %9.0f %10.0f %5.1f\n",
+    std::snprintf(line, sizeof line,
+                  "%-5s %-12s %7d %9ld %7ld %8.2f %8.2f %11.3f %11.3f %9.2f %6.1f %9.0f %10.0f %5.1f\n",
                   x.scene.c_str(), x.kernel.c_str(), x.threads, x.particles, x.steps, x.wall_s, x.cpu_s,
                   x.particle_steps_per_s / 1e6, x.particle_steps_per_cpu_s / 1e6, x.pairs_per_s / 1e6,
                   x.mean_neighbours, x.rss_growth_per_particle, x.model_bytes_per_particle, x.load_average);

@@ -12,26 +12,26 @@ struct BenchOptions {
   long steps = 0;                               ///< timed steps per run (0: 1000 in 2D, 100 in 3D)
   long warmup_steps = 20;                       ///< untimed steps first (lists, caches, stride)
   std::vector<int> threads{1, 2};
-  std::string case_dir;                         ///< where dambreak-*.toml are (default: the source tree's)
+  std::string case_dir;  ///< where dambreak-*.toml are (default: the source tree's)
 };
 
 struct BenchResult {
-  std::string scene;      ///< "2d" / "3d"
+  std::string scene;  ///< "2d" / "3d"
   std::string kernel;
   int threads = 1;
-  long particles = 0;     ///< fluid + wall (as DualSPHysics counts)
+  long particles = 0;  ///< fluid + wall (as DualSPHysics counts)
   long fluid = 0;
   long steps = 0;
   double wall_s = 0.0;
-  double cpu_s = 0.0;     ///< process user + system CPU time of the timed steps
-  double load_average = 0.0;  ///< 1-minute load average of the machine when the run ended
+  double cpu_s = 0.0;                     ///< process user + system CPU time of the timed steps
+  double load_average = 0.0;              ///< 1-minute load average of the machine when the run ended
   double particle_steps_per_s = 0.0;      ///< per wall second
   double particle_steps_per_cpu_s = 0.0;  ///< per CPU second (robust on a loaded machine at 1 thread)
-  double pairs_per_s = 0.0;          ///< ordered neighbour pairs of fluid particles per second
+  double pairs_per_s = 0.0;               ///< ordered neighbour pairs of fluid particles per second
   double mean_neighbours = 0.0;
-  double peak_rss_bytes = 0.0;       ///< getrusage maxrss of the process after the run
-  double rss_growth_per_particle = 0.0;  ///< (maxrss after - maxrss before building the scene) / particles
-  double model_bytes_per_particle = 0.0; ///< the solver's own accounting (fields + neighbour lists)
+  double peak_rss_bytes = 0.0;            ///< getrusage maxrss of the process after the run
+  double rss_growth_per_particle = 0.0;   ///< (maxrss after - maxrss before building the scene) / particles
+  double model_bytes_per_particle = 0.0;  ///< the solver's own accounting (fields + neighbour lists)
 };
 
 /// The case file of a benchmark scene ("2d" / "3d").

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "SplatVersion.h"
@@ -16,16 +15,19 @@ namespace fs = std::filesystem;
 
 std::string versionString() { return std::string(SPLAT_VERSION) + " (git " + SPLAT_GIT_REVISION + ")"; }
 
-RunFolder::RunFolder(std::string dir, const std::string& name, bool force) : dir_(std::move(dir)), name_(name) {
+RunFolder::RunFolder(std::string dir, const std::string& name, bool force)
+    : dir_(std::move(dir)), name_(name) {
   std::error_code ec;
   if (fs::exists(dir_)) {
     if (!fs::is_directory(dir_)) throw OutputError("output path '" + dir_ + "' exists and is not a folder");
     if (!fs::is_empty(dir_)) {
       if (!force)
-        throw OutputError("output folder '" + dir_ + "' already exists and is not empty; pass --force to overwrite "
+        throw OutputError("output folder '" + dir_ +
+                          "' already exists and is not empty; pass --force to overwrite "
                           "it or choose another with --output / --set output.directory=...");
       // Remove only what a run writes, so a user's other files survive.
-      for (const auto* f : {"run.json", "diagnostics.csv", "case.resolved.toml"}) fs::remove(fs::path(dir_) / f, ec);
+      for (const auto* f : {"run.json", "diagnostics.csv", "case.resolved.toml"})
+        fs::remove(fs::path(dir_) / f, ec);
       fs::remove(fs::path(dir_) / (name_ + ".pvd"), ec);
       fs::remove_all(fs::path(dir_) / "frames", ec);
     }
@@ -52,7 +54,8 @@ void RunFolder::writeResolvedCase(const Case& c) const {
 
 void RunFolder::appendDiagnostics(const Diagnostics& d) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%.17g,%ld,%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.6g,%.6g,%.6g\n",
+  std::snprintf(buf, sizeof buf,
+                "%.17g,%ld,%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.6g,%.6g,%.6g\n",
                 d.time, d.step, d.dt, d.mass, d.momentum[0], d.momentum[1], d.momentum[2], d.kinetic_energy,
                 d.internal_energy, d.total_energy, d.substrate_heat, d.max_speed, d.solid_fraction,
                 d.mushy_fraction, d.liquid_fraction);
@@ -73,7 +76,10 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
   j["particles"] = {{"fluid", info.estimate.fluid_particles}, {"wall", info.estimate.wall_particles}};
   j["sound_speed"] = info.estimate.sound_speed;
   const auto& dt = info.dt;
-  j["dt"] = {{"steps", dt.steps}, {"min", dt.min}, {"max", dt.max}, {"mean", dt.mean},
+  j["dt"] = {{"steps", dt.steps},
+             {"min", dt.min},
+             {"max", dt.max},
+             {"mean", dt.mean},
              {"governing", dt.governing},
              {"histogram", {{"edges", dt.histogram_edges}, {"counts", dt.histogram_counts}}}};
   if (info.result.wall_seconds > 0 && info.steps > 0)
@@ -81,8 +87,11 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
         static_cast<double>(info.estimate.fluid_particles + info.estimate.wall_particles) * info.steps /
         info.result.wall_seconds;
   const ImpactNumbers n = impactNumbers(c);
-  j["impact"] = {{"reynolds", n.reynolds}, {"weber", n.weber}, {"ohnesorge", n.ohnesorge},
-                 {"sommerfeld", n.sommerfeld}, {"critical_angle_deg", n.critical_angle * 180.0 / kPi},
+  j["impact"] = {{"reynolds", n.reynolds},
+                 {"weber", n.weber},
+                 {"ohnesorge", n.ohnesorge},
+                 {"sommerfeld", n.sommerfeld},
+                 {"critical_angle_deg", n.critical_angle * 180.0 / kPi},
                  {"stefan", n.stefan}};
   const std::string path = dir_ + "/run.json", tmp = path + ".tmp";
   {

@@ -10,11 +10,16 @@ namespace splat {
 
 const char* runEndName(RunEnd e) {
   switch (e) {
-    case RunEnd::Completed: return "completed";
-    case RunEnd::Finished: return "finished";
-    case RunEnd::Interrupted: return "interrupted";
-    case RunEnd::Unstable: return "unstable";
-    case RunEnd::StepLimit: return "step_limit";
+    case RunEnd::Completed:
+      return "completed";
+    case RunEnd::Finished:
+      return "finished";
+    case RunEnd::Interrupted:
+      return "interrupted";
+    case RunEnd::Unstable:
+      return "unstable";
+    case RunEnd::StepLimit:
+      return "step_limit";
   }
   return "?";
 }
@@ -56,7 +61,10 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
       if (OutputSchedule::reached(sim.time(), target)) {
         ++k;
         emit();
-        if (OutputSchedule::reached(sim.time(), end)) { result.end = RunEnd::Completed; break; }
+        if (OutputSchedule::reached(sim.time(), end)) {
+          result.end = RunEnd::Completed;
+          break;
+        }
       }
       if (sim.finished()) {
         if (sim.time() > last_frame_time) emit();  // the final state, unless just written

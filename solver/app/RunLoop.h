@@ -22,7 +22,7 @@ const char* runEndName(RunEnd e);
 
 struct RunResult {
   RunEnd end = RunEnd::Completed;
-  std::string message;   ///< instability message when Unstable
+  std::string message;  ///< instability message when Unstable
   double wall_seconds = 0.0;
   long frames = 0;
 };

@@ -1,9 +1,8 @@
 #pragma once
 // The options every case-reading subcommand shares: the case file and --set overrides.
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "case/CaseReader.h"
 

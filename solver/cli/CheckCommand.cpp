@@ -8,8 +8,9 @@
 namespace splat::cli {
 
 void addCheckCommand(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("check", "validate a case and print Re, We, Oh, K, the critical angle, "
-                                          "particle count, dt, steps and memory");
+  auto* cmd = app.add_subcommand("check",
+                                 "validate a case and print Re, We, Oh, K, the critical angle, "
+                                 "particle count, dt, steps and memory");
   auto opts = std::make_shared<CaseOptions>();
   opts->add(*cmd);
   auto brief = std::make_shared<bool>(false);

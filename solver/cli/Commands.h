@@ -11,9 +11,9 @@ enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2, kOutput = 3, kUnstable = 
 void addRunCommand(CLI::App& app, int& exit_code);
 void addCheckCommand(CLI::App& app, int& exit_code);
 void addCaseFormatCommand(CLI::App& app, int& exit_code);
-void addMetricsCommand(CLI::App& app, int& exit_code);  // MetricsCommand.cpp (filters)
-void addRenderCommand(CLI::App& app, int& exit_code);   // RenderCommand.cpp (pvbatch launcher)
-void addBenchCommand(CLI::App& app, int& exit_code);    // BenchCommand.cpp (core benchmark)
+void addMetricsCommand(CLI::App& app, int& exit_code);    // MetricsCommand.cpp (filters)
+void addRenderCommand(CLI::App& app, int& exit_code);     // RenderCommand.cpp (pvbatch launcher)
+void addBenchCommand(CLI::App& app, int& exit_code);      // BenchCommand.cpp (core benchmark)
 void addCalibrateCommand(CLI::App& app, int& exit_code);  // CalibrateCommand.cpp (surface tension)
 
 }  // namespace splat::cli

@@ -8,8 +8,9 @@
 namespace splat::cli {
 
 void addMetricsCommand(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("metrics", "splat metrics of a run (.pvd) or a frame (.vtp): a CSV table against "
-                                            "time and a JSON summary (docs/metrics.md)");
+  auto* cmd = app.add_subcommand("metrics",
+                                 "splat metrics of a run (.pvd) or a frame (.vtp): a CSV table against "
+                                 "time and a JSON summary (docs/metrics.md)");
   struct MetricsArgs {
     std::string input;
     std::string csv;

@@ -76,7 +76,8 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
     const std::string launcher = findLauncher();
     if (launcher.empty()) {
       std::cerr << "error: render: the launcher share/splatsph/scripts/splat-render was not found next to "
-                   "this executable (build with the plugin: -DSPLAT_BUILD_PLUGIN=ON) and $SPLAT_RENDER is not set\n";
+                   "this executable (build with the plugin: -DSPLAT_BUILD_PLUGIN=ON) and $SPLAT_RENDER is "
+                   "not set\n";
       exit_code = kInternal;
       return;
     }

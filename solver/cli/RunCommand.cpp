@@ -20,8 +20,9 @@ extern "C" void onInterrupt(int) { g_stop.store(true); }
 }  // namespace
 
 void addRunCommand(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("run", "run a case; frames (.vtp + .pvd), run.json and diagnostics.csv go to "
-                                        "its output folder");
+  auto* cmd = app.add_subcommand("run",
+                                 "run a case; frames (.vtp + .pvd), run.json and diagnostics.csv go to "
+                                 "its output folder");
   auto opts = std::make_shared<CaseOptions>();
   opts->add(*cmd);
   struct RunArgs {
@@ -34,7 +35,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("-o,--output", args->output, "output folder (default: the case's output.directory)");
   cmd->add_flag("--force", args->force, "overwrite an existing output folder");
-  cmd->add_option("-t,--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("-t,--threads", args->threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line");
   cmd->add_flag("--print-output-dir", args->print_dir,
                 "print only the output folder on stdout (the summary goes to stderr), for scripts");
@@ -68,10 +70,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     std::ostream& summary = args->print_dir ? std::cerr : std::cout;
     if (args->print_dir) std::cout << folder.dir() << std::endl;
     summary << "run " << runEndName(r.end) << ": t = " << sim->time() << " s after " << sim->stepCount()
-              << " steps in " << r.wall_seconds << " s wall; " << r.frames << " frames\n"
-              << "  frames:      " << folder.pvdPath() << "\n"
-              << "  diagnostics: " << folder.dir() << "/diagnostics.csv\n"
-              << "  run record:  " << folder.dir() << "/run.json\n";
+            << " steps in " << r.wall_seconds << " s wall; " << r.frames << " frames\n"
+            << "  frames:      " << folder.pvdPath() << "\n"
+            << "  diagnostics: " << folder.dir() << "/diagnostics.csv\n"
+            << "  run record:  " << folder.dir() << "/run.json\n";
     switch (r.end) {
       case RunEnd::Unstable:
         std::cerr << "error: " << r.message << "; the last good frame is " << folder.pvdPath() << "\n";
@@ -81,7 +83,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
         std::cerr << "interrupted: last frame written at t = " << sim->time() << " s\n";
         exit_code = kInterrupted;
         break;
-      default: exit_code = kOk;
+      default:
+        exit_code = kOk;
     }
   });
 }

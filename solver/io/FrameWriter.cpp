@@ -1,8 +1,5 @@
 #include "FrameWriter.h"
 
-#include <cstdio>
-#include <filesystem>
-
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -15,6 +12,9 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cstdio>
+#include <filesystem>
+
 #include "common/Error.h"
 
 namespace splat {
@@ -23,14 +23,21 @@ namespace {
 vtkSmartPointer<vtkDataArray> toVtkArray(const NamedArray& a) {
   vtkSmartPointer<vtkDataArray> out;
   switch (a.type) {
-    case ArrayType::Float64: out = vtkSmartPointer<vtkDoubleArray>::New(); break;
-    case ArrayType::Int32: out = vtkSmartPointer<vtkTypeInt32Array>::New(); break;
-    case ArrayType::Int64: out = vtkSmartPointer<vtkTypeInt64Array>::New(); break;
+    case ArrayType::Float64:
+      out = vtkSmartPointer<vtkDoubleArray>::New();
+      break;
+    case ArrayType::Int32:
+      out = vtkSmartPointer<vtkTypeInt32Array>::New();
+      break;
+    case ArrayType::Int64:
+      out = vtkSmartPointer<vtkTypeInt64Array>::New();
+      break;
   }
   out->SetName(a.name.c_str());
   out->SetNumberOfComponents(a.components);
   out->SetNumberOfTuples(static_cast<vtkIdType>(a.tuples()));
-  for (std::size_t i = 0; i < a.values.size(); ++i) out->SetVariantValue(static_cast<vtkIdType>(i), a.values[i]);
+  for (std::size_t i = 0; i < a.values.size(); ++i)
+    out->SetVariantValue(static_cast<vtkIdType>(i), a.values[i]);
   return out;
 }
 

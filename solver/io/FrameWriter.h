@@ -1,9 +1,9 @@
 #pragma once
 // VTK XML PolyData output of solver frames: binary appended, zlib-compressed, one vertex cell per
 // particle; written atomically (temporary file + rename). The only VTK code of the solver.
-#include <string>
-
 #include <vtkSmartPointer.h>
+
+#include <string>
 
 #include "output/Frame.h"
 

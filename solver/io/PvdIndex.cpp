@@ -43,7 +43,8 @@ std::vector<PvdIndex::Entry> PvdIndex::read(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
-  if (text.find("<VTKFile type=\"Collection\"") == std::string::npos || text.find("</VTKFile>") == std::string::npos)
+  if (text.find("<VTKFile type=\"Collection\"") == std::string::npos ||
+      text.find("</VTKFile>") == std::string::npos)
     throw OutputError(path + " is not a complete .pvd collection");
   std::vector<Entry> out;
   static const std::regex re("<DataSet timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");

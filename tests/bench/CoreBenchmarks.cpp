@@ -57,19 +57,22 @@ struct DamBreakParts {
   WendlandC2<D> kernel;
   ParticleSet<D> ps;
   NeighbourSearch<D> search;
-  DamBreakParts()
-      : c(readCase(damBreakCase(D))), kernel(c.smoothingLength()), search(kernel.support()) {
+  DamBreakParts() : c(readCase(damBreakCase(D))), kernel(c.smoothingLength()), search(kernel.support()) {
     const WendlandC2<D> k = kernel;
-    ps = buildScene<D>(c, [k](double r) { return k.W(r); }, kernel.support()).particles;
+    ps = buildScene<D>(
+             c, [k](double r) { return k.W(r); }, kernel.support())
+             .particles;
     search.update(ps);
-    ps.permute(search.reorderPermutation(ps));  // cell order, as the solver keeps it (numerics.reorder_interval)
+    ps.permute(
+        search.reorderPermutation(ps));  // cell order, as the solver keeps it (numerics.reorder_interval)
     search.update(ps);
   }
   void counters(benchmark::State& state) const {
     state.SetItemsProcessed(state.iterations() * static_cast<long>(ps.size()));
     state.counters["particles"] = static_cast<double>(ps.size());
-    state.counters["pairs/s"] = benchmark::Counter(
-        static_cast<double>(state.iterations()) * search.pairCount(0, ps.fluidCount()), benchmark::Counter::kIsRate);
+    state.counters["pairs/s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * search.pairCount(0, ps.fluidCount()),
+                           benchmark::Counter::kIsRate);
   }
 };
 
@@ -84,7 +87,12 @@ void BM_NeighbourSearch(benchmark::State& state) {
   d.counters(state);
 }
 BENCHMARK_TEMPLATE(BM_NeighbourSearch, 2)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK_TEMPLATE(BM_NeighbourSearch, 3)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_NeighbourSearch, 3)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Eq. 1 over the lists.
 template <int D>

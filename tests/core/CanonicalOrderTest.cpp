@@ -38,9 +38,7 @@ void expectSameRun(Case c, int k, int steps) {
   ASSERT_EQ(fa.points, fb.points);
 }
 
-TEST(CanonicalOrder, SearchCellSizeChangesNothing2D) {
-  expectSameRun(smokeCase({}), 2, 120);
-}
+TEST(CanonicalOrder, SearchCellSizeChangesNothing2D) { expectSameRun(smokeCase({}), 2, 120); }
 
 TEST(CanonicalOrder, SearchCellSizeChangesNothingContinuityCsf2D) {
   expectSameRun(smokeCase({"numerics.density=continuity", "numerics.density_diffusion=0.1",

@@ -56,7 +56,8 @@ PairResult particlePair(double p_cav, double u, double r0_dx, double rho_init, l
   const auto& ps = sim.particles();
   auto energy = [&] {
     double e = 0.0;
-    for (std::size_t i = 0; i < 2; ++i) e += ps.m[i] * (0.5 * ps.v[i].squaredNorm() + sim.eos().elasticEnergy(ps.rho[i]));
+    for (std::size_t i = 0; i < 2; ++i)
+      e += ps.m[i] * (0.5 * ps.v[i].squaredNorm() + sim.eos().elasticEnergy(ps.rho[i]));
     return e;
   };
   const double E0 = energy();
@@ -69,10 +70,11 @@ PairResult particlePair(double p_cav, double u, double r0_dx, double rho_init, l
     }
     r.energy_drift = std::max(r.energy_drift, std::abs(energy() - E0) / E0);
   }
-  std::printf("pair r0 = %.2f dx, rho %.3f rho0, p_cav = %.2e Pa, u = %.0f m/s: min rho/rho0 %.4f, min p %.3e Pa "
-              "(= %.3f B), max speed %.2f m/s, energy drift %.3f %% after %ld steps\n",
-              r0_dx, rho_init / rho0, p_cav, u, r.rho_min / rho0, r.p_min, r.p_min / sim.eos().stiffness(), r.v_max,
-              100 * r.energy_drift, steps);
+  std::printf(
+      "pair r0 = %.2f dx, rho %.3f rho0, p_cav = %.2e Pa, u = %.0f m/s: min rho/rho0 %.4f, min p %.3e Pa "
+      "(= %.3f B), max speed %.2f m/s, energy drift %.3f %% after %ld steps\n",
+      r0_dx, rho_init / rho0, p_cav, u, r.rho_min / rho0, r.p_min, r.p_min / sim.eos().stiffness(), r.v_max,
+      100 * r.energy_drift, steps);
   return r;
 }
 
@@ -107,9 +109,9 @@ struct ImpactResult {
 
 ImpactResult coarseImpact(const std::string& file, const std::vector<KeyOverride>& extra) {
   std::vector<KeyOverride> o = {parseOverride("physics.heat=none"), parseOverride("physics.phase=none"),
-                                 parseOverride("physics.stop_when_solid=false"),
-                                 parseOverride("physics.freeze_quiescent=false"),
-                                 parseOverride("numerics.spacing=3e-6")};
+                                parseOverride("physics.stop_when_solid=false"),
+                                parseOverride("physics.freeze_quiescent=false"),
+                                parseOverride("numerics.spacing=3e-6")};
   o.insert(o.end(), extra.begin(), extra.end());
   Case c = readCase(std::string(SPLAT_SOURCE_DIR) + "/cases/" + file, o);
   const double t_end = 3e-6, D = c.droplet.diameter, rho0 = c.material.density;
@@ -145,12 +147,14 @@ ImpactResult coarseImpact(const std::string& file, const std::vector<KeyOverride
 
 TEST(Cavitation, CoarseReferenceImpactStaysALiquid) {
   // Continuity, delta-SPH 0.1, p_cav = 2e7 Pa (rho >= 0.9946 rho0 at c0 = 800 m/s), hydrodynamics only.
-  const ImpactResult r = coarseImpact("ysz-2d-45deg.toml", {parseOverride("numerics.density=continuity"),
-                                                            parseOverride("numerics.density_diffusion=0.1"),
-                                                            parseOverride("numerics.cavitation_pressure=2e7")});
-  std::printf("45 deg impact, dx 3 um, continuity + delta 0.1 + p_cav 2e7 Pa, 3 us: %s after %ld steps, "
-              "median rho/rho0 %.4f, mass above 3 D %.4f, max z %.1f um\n",
-              r.stable ? "stable" : "UNSTABLE", r.steps, r.median_rho, r.mass_high, r.zmax * 1e6);
+  const ImpactResult r =
+      coarseImpact("ysz-2d-45deg.toml", {parseOverride("numerics.density=continuity"),
+                                         parseOverride("numerics.density_diffusion=0.1"),
+                                         parseOverride("numerics.cavitation_pressure=2e7")});
+  std::printf(
+      "45 deg impact, dx 3 um, continuity + delta 0.1 + p_cav 2e7 Pa, 3 us: %s after %ld steps, "
+      "median rho/rho0 %.4f, mass above 3 D %.4f, max z %.1f um\n",
+      r.stable ? "stable" : "UNSTABLE", r.steps, r.median_rho, r.mass_high, r.zmax * 1e6);
   EXPECT_TRUE(r.stable);
   EXPECT_GT(r.median_rho, 0.98);
   EXPECT_LT(r.mass_high, 0.01);  // ~0: at most a splash particle or two of 316

@@ -27,8 +27,9 @@ Case freeDropCase(double dx) {
 
 Scene<2> disk(const Case& c, double D, const VecD<2>& centre, const VecD<2>& v) {
   WendlandC2<2> k(c.smoothingLength());
-  SceneBuilder<2> b(c.numerics.spacing, c.material.density, c.material.viscosity,
-                    [k](double r) { return k.W(r); }, k.support());
+  SceneBuilder<2> b(
+      c.numerics.spacing, c.material.density, c.material.viscosity, [k](double r) { return k.W(r); },
+      k.support());
   b.addDroplet(VecD<2>(centre[0], 0.0), centre[1] - 0.5 * D, D, Lattice::Square, v, 300.0);
   return b.build();
 }
@@ -76,10 +77,10 @@ TEST(Conservation, TranslatingDropKeepsMassMomentumAndShape) {
   }
   const double shape_rms = std::sqrt(shape2 / pm.fluidCount());
   const double dP = (momentum(pm) - P0).norm() / P0.norm();
-  std::printf("translating drop (%zu particles, %ld steps): mass change %.1e, |dP|/|P| = %.1e, "
-              "Galilean deviation %.1e dx, shape change rms %.3f dx, max %.3f dx\n",
-              pm.fluidCount(), moving.stepCount(), mass(pm) - m0, dP, galilean / dx, shape_rms / dx,
-              shape_max / dx);
+  std::printf(
+      "translating drop (%zu particles, %ld steps): mass change %.1e, |dP|/|P| = %.1e, "
+      "Galilean deviation %.1e dx, shape change rms %.3f dx, max %.3f dx\n",
+      pm.fluidCount(), moving.stepCount(), mass(pm) - m0, dP, galilean / dx, shape_rms / dx, shape_max / dx);
   EXPECT_EQ(mass(pm), m0);
   EXPECT_LT(dP, 1e-12);
   EXPECT_LT(galilean, 1e-6 * dx);
@@ -108,8 +109,9 @@ TEST_P(Collision, CollidingDropsKeepLinearMomentumToRoundOff) {
   c.numerics.artificial_stress = 0.2;
   WendlandC2<2> k(c.smoothingLength());
   SceneBuilder<2> b(dx, c.material.density, c.material.viscosity,
-                    cc.density == DensityModel::Summation ? std::function<double(double)>([k](double r) { return k.W(r); })
-                                                          : std::function<double(double)>(),
+                    cc.density == DensityModel::Summation
+                        ? std::function<double(double)>([k](double r) { return k.W(r); })
+                        : std::function<double(double)>(),
                     k.support());
   b.addDroplet(VecD<2>(-0.6 * D, 0.0), -0.5 * D, D, Lattice::Square, VecD<2>(1.0, 0.0), 300.0);
   b.addDroplet(VecD<2>(0.5 * D, 0.0), -0.2 * D, 0.7 * D, Lattice::Hexagonal, VecD<2>(-1.5, 0.1), 300.0);
@@ -122,16 +124,19 @@ TEST_P(Collision, CollidingDropsKeepLinearMomentumToRoundOff) {
   const double dP = (momentum(ps) - P0).norm() / scale;
   double vmax = 0.0;
   for (std::size_t i = 0; i < ps.fluidCount(); ++i) vmax = std::max(vmax, ps.v[i].norm());
-  std::printf("%s: |dP| / sum m|v| = %.1e after %ld steps (max speed %.2f m/s)\n", cc.name, dP, sim.stepCount(), vmax);
+  std::printf("%s: |dP| / sum m|v| = %.1e after %ld steps (max speed %.2f m/s)\n", cc.name, dP,
+              sim.stepCount(), vmax);
   EXPECT_LT(dP, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Models, Collision,
-    ::testing::Values(CollisionCase{ViscosityModel::NewtonianStress, DensityModel::Summation, "StressSummation"},
-                      CollisionCase{ViscosityModel::Morris, DensityModel::Summation, "MorrisSummation"},
-                      CollisionCase{ViscosityModel::NewtonianStress, DensityModel::Continuity, "StressContinuity"}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Models, Collision,
+                         ::testing::Values(CollisionCase{ViscosityModel::NewtonianStress,
+                                                         DensityModel::Summation, "StressSummation"},
+                                           CollisionCase{ViscosityModel::Morris, DensityModel::Summation,
+                                                         "MorrisSummation"},
+                                           CollisionCase{ViscosityModel::NewtonianStress,
+                                                         DensityModel::Continuity, "StressContinuity"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // Fluid filling a doubly periodic box (no walls, no free surface, no viscosity, no artificial
 // viscosity) starts on its lattice with v_x = U sin(2 pi x / L): the flow piles up into compression
@@ -146,14 +151,16 @@ double acousticSloshingDrift(DensityModel density, double& kmin_over_E0, long& s
   c.numerics.density = density;
   const bool summation = density == DensityModel::Summation;
   WendlandC2<2> k(c.smoothingLength());
-  SceneBuilder<2> b(dx, c.material.density, 0.0, [k](double r) { return k.W(r); }, k.support());
+  SceneBuilder<2> b(
+      dx, c.material.density, 0.0, [k](double r) { return k.W(r); }, k.support());
   b.addFluidBox(VecD<2>(0, 0), VecD<2>(L, L), VecD<2>::Zero(), 300.0);
   Solver sim(c, b.build(), [&](CellGrid<2>& g) {
     g.setPeriodic(0, 0.0, L);
     g.setPeriodic(1, 0.0, L);
   });
   auto& ps = sim.particles();
-  for (std::size_t i = 0; i < ps.fluidCount(); ++i) ps.v[i] = VecD<2>(U * std::sin(2 * kPi * ps.x[i][0] / L), 0.0);
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+    ps.v[i] = VecD<2>(U * std::sin(2 * kPi * ps.x[i][0] / L), 0.0);
   sim.refresh();
   const double rho0 = c.material.density;
   auto energy = [&](double& kin) {
@@ -177,9 +184,10 @@ double acousticSloshingDrift(DensityModel density, double& kmin_over_E0, long& s
   }
   kmin_over_E0 = kmin / E0;
   steps = sim.stepCount();
-  std::printf("acoustic sloshing (%s): E0 = %.4e J/m, worst drift %.3f %% over %ld steps; kinetic energy fell "
-              "to %.0f %% of E0 (the rest was elastic)\n",
-              summation ? "summation" : "continuity", E0, 100 * worst, steps, 100 * kmin_over_E0);
+  std::printf(
+      "acoustic sloshing (%s): E0 = %.4e J/m, worst drift %.3f %% over %ld steps; kinetic energy fell "
+      "to %.0f %% of E0 (the rest was elastic)\n",
+      summation ? "summation" : "continuity", E0, 100 * worst, steps, 100 * kmin_over_E0);
   return worst;
 }
 

@@ -14,8 +14,10 @@ namespace {
 
 // Martin & Moyce (1952), Phil. Trans. R. Soc. A 244, 312-324, square column (n^2 = 1, a = 2.25 in),
 // front position Z = z/a against T = t sqrt(2g/a), their Tables 2 and 6.
-const double kT[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20, 2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
-const double kZ[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56, 2.78, 3.00, 3.22, 3.44, 3.67, 3.89, 4.11};
+const double kT[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20,
+                     2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
+const double kZ[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56,
+                     2.78, 3.00, 3.22, 3.44, 3.67, 3.89, 4.11};
 
 double measuredFront(double T) {
   const int n = sizeof(kT) / sizeof(kT[0]);
@@ -46,7 +48,8 @@ double checkSurgeFront(const std::string& case_file) {
       if (ps.x[i][D - 1] < 0.05 * a) front = std::max(front, ps.x[i][0]);  // leading particle on the floor
     const double Z = (front + 0.5 * c.numerics.spacing) / a;
     const double ref = measuredFront(T);
-    std::printf("%dD T = %.2f  Z = %.3f  Martin & Moyce %.3f  (%+.1f %%)\n", D, T, Z, ref, 100 * (Z - ref) / ref);
+    std::printf("%dD T = %.2f  Z = %.3f  Martin & Moyce %.3f  (%+.1f %%)\n", D, T, Z, ref,
+                100 * (Z - ref) / ref);
     worst = std::max(worst, std::abs(Z - ref) / ref);
     EXPECT_NEAR(Z, ref, tolerance(T) * ref) << D << "D, T = " << T;
   }

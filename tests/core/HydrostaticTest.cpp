@@ -28,11 +28,12 @@ TEST(Hydrostatic, StillWaterColumnStaysAtRestWithHydrostaticPressure) {
   SphSolver<2, WendlandC2<2>> sim(c, b.build());
   auto& ps = sim.particles();
   // Start from the hydrostatic density (inverse Tait EOS), so that only discretisation errors move it.
-  for (std::size_t i = 0; i < ps.fluidCount(); ++i) ps.rho[i] = sim.eos().density(rho0 * g * (H - ps.x[i][1]));
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+    ps.rho[i] = sim.eos().density(rho0 * g * (H - ps.x[i][1]));
   sim.refresh();
   const double vref = std::sqrt(g * H);
   double vmax = 0.0, vlate = 0.0;  // over the run, and over its second half (after the start transient)
-  const double t_end = 1.0;  // ~10 sqrt(H/g) and ~140 acoustic crossings H/c0
+  const double t_end = 1.0;        // ~10 sqrt(H/g) and ~140 acoustic crossings H/c0
   sim.setStepLimit(t_end);
   while (sim.time() < t_end * (1 - 1e-12)) {
     sim.step();
@@ -54,9 +55,11 @@ TEST(Hydrostatic, StillWaterColumnStaysAtRestWithHydrostaticPressure) {
     }
   }
   const double rms = std::sqrt(e2 / r2), bottom = pb / pb_exact - 1.0;
-  std::printf("still column: max |v| = %.2e sqrt(gH) over the run, %.2e sqrt(gH) in its second half; pressure rms error %.2f %%, bottom rows "
-              "%+.2f %%; top particle at z = %.4f m (H - dx/2 = %.4f); %ld steps\n",
-              vmax / vref, vlate / vref, 100 * rms, 100 * bottom, zmax, H - 0.5 * dx, sim.stepCount());
+  std::printf(
+      "still column: max |v| = %.2e sqrt(gH) over the run, %.2e sqrt(gH) in its second half; pressure rms "
+      "error %.2f %%, bottom rows "
+      "%+.2f %%; top particle at z = %.4f m (H - dx/2 = %.4f); %ld steps\n",
+      vmax / vref, vlate / vref, 100 * rms, 100 * bottom, zmax, H - 0.5 * dx, sim.stepCount());
   EXPECT_LT(vmax, 0.05 * vref);
   EXPECT_LT(vlate, 0.02 * vref);
   EXPECT_LT(rms, 0.05);

@@ -5,17 +5,18 @@
 
 #include <random>
 
+#include "PhysicsScenes.h"
 #include "kernel/WendlandC2.h"
 #include "physics/PairLoop.h"
 #include "physics/hydro/MomentumEquation.h"
-#include "PhysicsScenes.h"
 
 namespace splat {
 namespace {
 
 using K = WendlandC2<2>;
 
-/// A test-only term: a_i += c x_ij W_ij over fluid pairs (any law would do; this one is simple to sum by hand).
+/// A test-only term: a_i += c x_ij W_ij over fluid pairs (any law would do; this one is simple to sum by
+/// hand).
 template <int D, class Kern>
 class LinearPairSpring : public MomentumTerm<D> {
  public:
@@ -105,7 +106,8 @@ TEST(MomentumTerms, ATermAddedToTheListJoinsThePassAndAddsExactlyItsSum) {
     VecD<2> spring = VecD<2>::Zero();
     for (std::size_t j = 0; j < s.ps.size(); ++j) {
       const VecD<2> d = s.ps.x[i] - s.ps.x[j];
-      if (j != i && d.norm() < s.kernel.support()) spring += LinearPairSpring<2, K>::coefficient * s.kernel.W(d.norm()) * d;
+      if (j != i && d.norm() < s.kernel.support())
+        spring += LinearPairSpring<2, K>::coefficient * s.kernel.W(d.norm()) * d;
     }
     worst = std::max(worst, (s.ps.a[i] - a0[i] - spring).norm());
     scale = std::max(scale, spring.norm());

@@ -74,7 +74,8 @@ TEST(NeighbourSearch, ListsAndReorderDoNotDependOnCellSize) {
   EXPECT_EQ(a.reorderPermutation(ps), b.reorderPermutation(ps));
   for (std::size_t i = 0; i < ps.size(); ++i) {
     ASSERT_EQ(a.count(i), b.count(i));
-    ASSERT_TRUE(std::equal(a.neighbours(i), a.neighbours(i) + a.count(i), b.neighbours(i))) << "particle " << i;
+    ASSERT_TRUE(std::equal(a.neighbours(i), a.neighbours(i) + a.count(i), b.neighbours(i)))
+        << "particle " << i;
   }
 }
 
@@ -90,8 +91,8 @@ TEST(NeighbourSearch, CellOrderKeepsBlocksAndIds) {
   ASSERT_EQ(ps.fluidCount(), 800u);
   std::set<std::int64_t> fluid_ids;
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    EXPECT_EQ(ps.x[i], before[ps.id[i]]);                        // positions travel with ids
-    EXPECT_EQ(ps.fields.values(f)[i], 1000.0 + ps.id[i]);        // registered fields too
+    EXPECT_EQ(ps.x[i], before[ps.id[i]]);                  // positions travel with ids
+    EXPECT_EQ(ps.fields.values(f)[i], 1000.0 + ps.id[i]);  // registered fields too
     if (i < 800) fluid_ids.insert(ps.id[i]);
   }
   EXPECT_EQ(fluid_ids.size(), 800u);

@@ -26,7 +26,8 @@ TEST(Scene, ReferenceDroplet2D) {
   Case c = hydroCase(2);
   c.droplet.impact_angle = 45.0 * kPi / 180.0;
   CubicSpline<2> k(c.smoothingLength());
-  auto s = buildScene<2>(c, [&](double r) { return k.W(r); }, k.support());
+  auto s = buildScene<2>(
+      c, [&](double r) { return k.W(r); }, k.support());
   const auto& ps = s.particles;
   const double R = 30e-6, dx = 1.5e-6;
   // Square lattice inside the disk: the particle area matches pi R^2 within a ring of particles.
@@ -42,7 +43,7 @@ TEST(Scene, ReferenceDroplet2D) {
   centre /= ps.fluidCount();
   EXPECT_NEAR(zmin, k.support(), 1e-12);  // a kernel support above the substrate
   EXPECT_NEAR(centre[0], 0.0, 1e-9);
-  EXPECT_NEAR(vx / ps.fluidCount(), 80.0 * std::sin(kPi / 4), 1e-9);   // v = V (sin th, -cos th)
+  EXPECT_NEAR(vx / ps.fluidCount(), 80.0 * std::sin(kPi / 4), 1e-9);  // v = V (sin th, -cos th)
   EXPECT_NEAR(vz / ps.fluidCount(), -80.0 * std::cos(kPi / 4), 1e-9);
   // Substrate: 6 d long, ceil(2h/dx) = 2 layers below z = 0.
   EXPECT_EQ(ps.wallCount(), static_cast<std::size_t>(std::lround(6 * 60e-6 / dx)) * 2);
@@ -55,7 +56,8 @@ TEST(Scene, HexagonalSphere3DVolume) {
   c.substrate.enabled = false;
   c.droplet.diameter = 30e-6;
   WendlandC2<3> k(c.smoothingLength());
-  auto s = buildScene<3>(c, [&](double r) { return k.W(r); }, k.support());
+  auto s = buildScene<3>(
+      c, [&](double r) { return k.W(r); }, k.support());
   const double R = 15e-6, dx = 3e-6;
   const double volume = s.particles.fluidCount() * dx * dx * dx / std::sqrt(2.0);
   EXPECT_NEAR(volume, 4.0 / 3.0 * kPi * R * R * R, 0.15 * 4.0 / 3.0 * kPi * R * R * R);
@@ -92,7 +94,8 @@ TEST(Scene, WallBoxSurroundsFluid) {
   c.fluid_boxes.push_back({{0, 0, 0}, {0.1, 0, 0.1}, {0, 0, 0}, 300.0});
   c.wall_boxes.push_back({{0, 0, 0}, {0.4, 0, 0.2}, true, 300.0});
   CubicSpline<2> k(c.smoothingLength());
-  auto s = buildScene<2>(c, [&](double r) { return k.W(r); }, k.support());
+  auto s = buildScene<2>(
+      c, [&](double r) { return k.W(r); }, k.support());
   EXPECT_EQ(s.particles.fluidCount(), 100u);
   // Bottom: (40 + 2*2) x 2 layers; sides: 20 rows x 2 layers x 2 sides.
   EXPECT_EQ(s.particles.wallCount(), 44u * 2 + 20u * 2 * 2);
@@ -102,8 +105,8 @@ TEST(Scene, FrameFollowsTheContract) {
   Case c = hydroCase(2);
   auto sim = makeSimulation(c);
   const Frame f = sim->frame();
-  const char* names[] = {"Velocity", "Density", "Pressure", "Mass", "Temperature", "InternalEnergy",
-                         "LiquidFraction", "Phase", "Kind", "Id"};
+  const char* names[] = {"Velocity",       "Density",        "Pressure", "Mass", "Temperature",
+                         "InternalEnergy", "LiquidFraction", "Phase",    "Kind", "Id"};
   ASSERT_GE(f.point_data.size(), 10u);
   for (int k = 0; k < 10; ++k) EXPECT_EQ(f.point_data[k].name, names[k]);
   EXPECT_EQ(f.pointArray("Velocity")->components, 3);

@@ -15,10 +15,10 @@ using testing::channelScene;
 using testing::hydroCase;
 using testing::runTo;
 
-constexpr double kL = 1e-3;     // plate distance, m
-constexpr double kNu = 1e-6;    // m^2/s
-constexpr double kF = 1e-4;     // body force, m/s^2
-constexpr double kV0 = 1.25e-5; // top plate speed (Couette) = Poiseuille centre speed F L^2/(8 nu)
+constexpr double kL = 1e-3;      // plate distance, m
+constexpr double kNu = 1e-6;     // m^2/s
+constexpr double kF = 1e-4;      // body force, m/s^2
+constexpr double kV0 = 1.25e-5;  // top plate speed (Couette) = Poiseuille centre speed F L^2/(8 nu)
 
 double poiseuille(double z, double t) {
   double v = kF / (2 * kNu) * z * (kL - z);
@@ -59,7 +59,7 @@ TEST_P(ShearFlow, StartUpMatchesSeriesSolution) {
   c.numerics.viscosity = sc.viscosity;
   c.numerics.kernel = KernelType::WendlandC2;
   c.numerics.smoothing_ratio = 1.5;  // h/dx = 1.3 under-resolves the Laplacian: Morris +5.4 % in the bulk
-  c.numerics.sound_speed = 0.02;  // Ma ~ 1e-3; CFL and viscous limits comparable
+  c.numerics.sound_speed = 0.02;     // Ma ~ 1e-3; CFL and viscous limits comparable
   c.numerics.reorder_interval = 20;
   if (!sc.couette) c.physics.gravity = {kF, 0.0, 0.0};
   WendlandC2<2> k(c.smoothingLength());

@@ -3,20 +3,19 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <csignal>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "PvdIndex.h"
 
@@ -43,8 +42,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("splat_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
+           ("splat_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -118,8 +117,8 @@ TEST_F(Cli, NegativeDiameter) {
 TEST_F(Cli, CheckPrintsTheNumbersBeforeRunning) {
   const auto r = run("check --brief '" + kSource + "/cases/ysz-2d-45deg.toml'");
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* s : {"Re ", "We ", "Oh ", "K = We^1/2 Re^1/4", "critical angle", "Stefan number", "particles",
-                        "dt (initial)", "governed by", "steps to", "memory"})
+  for (const char* s : {"Re ", "We ", "Oh ", "K = We^1/2 Re^1/4", "critical angle", "Stefan number",
+                        "particles", "dt (initial)", "governed by", "steps to", "memory"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
   // Re at 45 degrees: 5890 * 60e-6 * 80 cos 45 / 0.008 = 2498.9.
   EXPECT_NE(r.out.find("2498.9"), std::string::npos) << r.out;
@@ -141,7 +140,8 @@ TEST_F(Cli, ExistingOutputNeedsForceAndSurvivesWithout) {
 }
 
 TEST_F(Cli, ShortRunWritesTheFrameContract) {
-  const auto r = run("run '" + smokeCase() + "' -o o -q --set time.end=1e-7 --set time.output_interval=2.5e-8");
+  const auto r =
+      run("run '" + smokeCase() + "' -o o -q --set time.end=1e-7 --set time.output_interval=2.5e-8");
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   const auto entries = splat::PvdIndex::read((dir_ / "o/smoke-2d.pvd").string());
   ASSERT_EQ(entries.size(), 5u);
@@ -153,12 +153,14 @@ TEST_F(Cli, ShortRunWritesTheFrameContract) {
     vtkPolyData* pd = reader->GetOutput();
     ASSERT_GT(pd->GetNumberOfPoints(), 100);
     EXPECT_EQ(pd->GetNumberOfVerts(), pd->GetNumberOfPoints());
-    for (const char* a : {"Velocity", "Density", "Pressure", "Mass", "Temperature", "InternalEnergy",
-                          "LiquidFraction", "Phase", "Kind", "Id", "Ejected"})  // Ejected: enthalpy phase model
+    for (const char* a :
+         {"Velocity", "Density", "Pressure", "Mass", "Temperature", "InternalEnergy", "LiquidFraction",
+          "Phase", "Kind", "Id", "Ejected"})  // Ejected: enthalpy phase model
       ASSERT_NE(pd->GetPointData()->GetArray(a), nullptr) << a;
     EXPECT_EQ(pd->GetPointData()->GetArray("Velocity")->GetNumberOfComponents(), 3);
-    for (const char* a : {"TimeValue", "Step", "Dimension", "ParticleSpacing", "SmoothingLength", "DropletDiameter",
-                          "ImpactAngle", "ImpactSpeed", "MeltingTemperature", "SubstrateOrigin", "SubstrateNormal"})
+    for (const char* a :
+         {"TimeValue", "Step", "Dimension", "ParticleSpacing", "SmoothingLength", "DropletDiameter",
+          "ImpactAngle", "ImpactSpeed", "MeltingTemperature", "SubstrateOrigin", "SubstrateNormal"})
       ASSERT_NE(pd->GetFieldData()->GetArray(a), nullptr) << a;
     EXPECT_EQ(pd->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0), entries[k].time);
     EXPECT_DOUBLE_EQ(pd->GetFieldData()->GetArray("ImpactAngle")->GetComponent(0, 0), 45.0);
@@ -194,7 +196,8 @@ TEST_F(Cli, ShortRunWritesTheFrameContract) {
 
 TEST_F(Cli, InstabilityStopsWithStepParticleAndQuantityAndKeepsFrames) {
   // A fixed dt 100x above the CFL limit must blow up; the solver has to notice and say where.
-  const auto r = run("run '" + smokeCase() + "' -o o -q --set time.mode=fixed --set time.dt=5e-9 "
+  const auto r = run("run '" + smokeCase() +
+                     "' -o o -q --set time.mode=fixed --set time.dt=5e-9 "
                      "--set time.end=2e-6 --set time.output_interval=5e-8");
   EXPECT_EQ(r.code, 4) << r.err << r.out;
   EXPECT_NE(r.err.find("unstable at step"), std::string::npos) << r.err;

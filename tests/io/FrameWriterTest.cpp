@@ -1,11 +1,6 @@
 // The frame writer: every array survives a write/read with vtkXMLPolyDataReader, the file is binary
 // appended and compressed, and the .pvd lists exact times.
 #include <gtest/gtest.h>
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -13,6 +8,10 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "FrameWriter.h"
 #include "PvdIndex.h"
@@ -100,7 +99,8 @@ TEST(FrameWriter, EveryContractArrayRoundTrips) {
   const std::string text = ss.str();
   EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
   EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
-  EXPECT_EQ(text.find("<AppendedData"), std::string::npos);  // appended data fail with Debian 12's current expat
+  EXPECT_EQ(text.find("<AppendedData"),
+            std::string::npos);  // appended data fail with Debian 12's current expat
   fs::remove_all(dir);
 }
 

@@ -12,7 +12,8 @@ namespace {
 constexpr double kT1 = 1000.0, kT2 = 500.0, kHeight = 45e-6;
 
 /// Max |T - T_exact| / |T1 - T2| over the particles (fluid and conducting wall) at time kTime.
-double slabError(double dx, bool substrate, double kTime, double* substrate_heat = nullptr, double* fluid_loss = nullptr) {
+double slabError(double dx, bool substrate, double kTime, double* substrate_heat = nullptr,
+                 double* fluid_loss = nullptr) {
   Case c = heatOnlyCase(dx);
   const double W = 8 * dx;
   FluidBox top;
@@ -68,8 +69,10 @@ TEST(Conduction, TwoSlabsFollowErfSolutionAndConvergeLinearly) {
   const double e1 = slabError(1.5e-6, false, 10e-6);
   const double e2 = slabError(0.75e-6, false, 10e-6);
   const double e100 = slabError(1.5e-6, false, 100e-6);
-  std::printf("two slabs: max error at 10 us %.3f %% (dx = 1.5 um), %.3f %% (0.75 um), ratio %.2f; at 100 us %.3f %%\n",
-              100 * e1, 100 * e2, e1 / e2, 100 * e100);
+  std::printf(
+      "two slabs: max error at 10 us %.3f %% (dx = 1.5 um), %.3f %% (0.75 um), ratio %.2f; at 100 us %.3f "
+      "%%\n",
+      100 * e1, 100 * e2, e1 / e2, 100 * e100);
   EXPECT_LT(e100, 0.02);
   EXPECT_LT(e1, 0.02);
   EXPECT_GE(e1 / e2, 2.0);
@@ -79,8 +82,8 @@ TEST(Conduction, SlabOnConductingSubstrateUsesHarmonicMeanAndConservesHeat) {
   double Q = 0, loss = 0;
   const double e1 = slabError(1.5e-6, true, 10e-6, &Q, &loss);
   const double e2 = slabError(0.75e-6, true, 10e-6);
-  std::printf("slab on substrate: max error at 10 us %.3f %% (1.5 um), %.3f %% (0.75 um), ratio %.2f\n", 100 * e1,
-              100 * e2, e1 / e2);
+  std::printf("slab on substrate: max error at 10 us %.3f %% (1.5 um), %.3f %% (0.75 um), ratio %.2f\n",
+              100 * e1, 100 * e2, e1 / e2);
   EXPECT_LT(e1, 0.02);
   EXPECT_GE(e1 / e2, 2.0);
   // the heat the fluid gained is what the substrate lost (Q < 0: heat flowed out of the substrate)

@@ -66,7 +66,8 @@ TEST(ContinuumSurfaceForce, ColourGradientOfAFlatSurfaceSumsToOneHalf) {
   const double dx = 1.5e-6;
   const auto [wc2, wc2_top] = halfLatticeColourGradient(WendlandC2<2>(1.5 * dx), dx);
   const auto [cs, cs_top] = halfLatticeColourGradient(CubicSpline<2>(dx), dx);
-  std::printf("sum_k dx |g_k|: Wendland C2 h = 1.5 dx %.4f, cubic spline h = dx %.4f (continuum 1/2)\n", wc2, cs);
+  std::printf("sum_k dx |g_k|: Wendland C2 h = 1.5 dx %.4f, cubic spline h = dx %.4f (continuum 1/2)\n", wc2,
+              cs);
   EXPECT_NEAR(wc2, 0.5, 0.01);
   EXPECT_NEAR(cs, 0.5, 0.01);
   // The model's reference for its surface-row weight is that top row.
@@ -112,8 +113,8 @@ TEST(ContinuumSurfaceForce, ModeTwoPeriodWithin10PercentOfRayleigh2D) {
   s.oscillation_periods = 2.3;
   std::ostringstream log;
   const ModeTwoResult m = measureModeTwo(c, 20 * c.numerics.spacing, s.target_sigma, s, &log);
-  std::printf("%smode 2 CSF: R = %.2f um, period %.2f us, Rayleigh %.2f us, error %+.1f %%\n", log.str().c_str(),
-              m.radius * 1e6, m.period * 1e6, m.rayleigh_period * 1e6,
+  std::printf("%smode 2 CSF: R = %.2f um, period %.2f us, Rayleigh %.2f us, error %+.1f %%\n",
+              log.str().c_str(), m.radius * 1e6, m.period * 1e6, m.rayleigh_period * 1e6,
               100 * (m.period - m.rayleigh_period) / m.rayleigh_period);
   EXPECT_GT(m.period, 0.0);
   EXPECT_LT(std::abs(m.period - m.rayleigh_period) / m.rayleigh_period, 0.10);

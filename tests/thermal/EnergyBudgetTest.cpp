@@ -28,10 +28,11 @@ TEST(EnergyBudget, ImpactConservesKineticInternalAndSubstrateHeat) {
     worst = std::max(worst, std::abs(dE) / d0.total_energy);
     worst_ke = std::max(worst_ke, std::abs(dE) / d0.kinetic_energy);
   }
-  std::printf("energy budget over 8 us: KE %.4g -> %.4g J/m, substrate heat %.4g J/m, solid %.1f %%;\n"
-              "  worst |dE|/E0 = %.2e, worst |dE|/KE0 = %.2e (%d steps)\n",
-              d0.kinetic_energy, d.kinetic_energy, d.substrate_heat, 100 * d.solid_fraction, worst, worst_ke,
-              static_cast<int>(sim->stepCount()));
+  std::printf(
+      "energy budget over 8 us: KE %.4g -> %.4g J/m, substrate heat %.4g J/m, solid %.1f %%;\n"
+      "  worst |dE|/E0 = %.2e, worst |dE|/KE0 = %.2e (%d steps)\n",
+      d0.kinetic_energy, d.kinetic_energy, d.substrate_heat, 100 * d.solid_fraction, worst, worst_ke,
+      static_cast<int>(sim->stepCount()));
   EXPECT_GT(d.substrate_heat, 10 * d0.kinetic_energy);  // the droplet did touch and heat the substrate
   // ... and started to freeze, so that released latent heat is in the budget: at least one of the
   // ~316 droplet particles is solid (0.9-1.3 % seen, i.e. 3-4 particles, depending on the thread count).

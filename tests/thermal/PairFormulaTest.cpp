@@ -53,9 +53,9 @@ TEST(HeatPairs, ArtificialHeatVanishesWithoutCompression) {
 
 TEST(SurfacePairs, CosineForceChangesSignAtAThirdOfItsRange) {
   const double R = 3e-6;
-  EXPECT_GT(cosinePairForce(0.9e-6, R), 0.0);   // repulsive below R/3
+  EXPECT_GT(cosinePairForce(0.9e-6, R), 0.0);  // repulsive below R/3
   EXPECT_NEAR(cosinePairForce(1e-6, R), 0.0, 1e-12);
-  EXPECT_LT(cosinePairForce(1.5e-6, R), 0.0);   // attractive beyond
+  EXPECT_LT(cosinePairForce(1.5e-6, R), 0.0);  // attractive beyond
   EXPECT_DOUBLE_EQ(cosinePairForce(3e-6, R), 0.0);
   // the potential is the integral of the force: -dphi/dr = F
   for (double r : {0.3e-6, 1.0e-6, 2.2e-6}) {
@@ -70,7 +70,8 @@ TEST(SurfacePairs, CosineContinuumSigmaMatchesClosedForm) {
   // int_0^R (1 + sin(a r)) r^2 dr, a = 3pi/2R, = R^3/3 + [2r sin/a^2 - (r^2/a - 2/a^3) cos ... ]
   const double R = 3e-6, dx = 1.5e-6, a = 1.5 * kPi / R;
   auto F = [&](double r) {  // antiderivative of r^2 sin(a r)
-    return -r * r * std::cos(a * r) / a + 2 * r * std::sin(a * r) / (a * a) + 2 * std::cos(a * r) / (a * a * a);
+    return -r * r * std::cos(a * r) / a + 2 * r * std::sin(a * r) / (a * a) +
+           2 * std::cos(a * r) / (a * a * a);
   };
   const double integral = R * R * R / 3.0 + F(R) - F(0);
   const double expect = (1.0 / (dx * dx * dx * dx)) * (2 * R / (3 * kPi)) * integral;

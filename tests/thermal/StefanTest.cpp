@@ -10,7 +10,8 @@ namespace splat::thermal {
 namespace {
 
 /// Worst relative front error over 10-100 us; the front is the solidified thickness sum (1 - f) dx^2 / W.
-double stefanError(const Material& m, double T_wall, double T_liquid, double dx, double height, double* s100) {
+double stefanError(const Material& m, double T_wall, double T_liquid, double dx, double height,
+                   double* s100) {
   Case c = heatOnlyCase(dx);
   c.material = m;
   c.physics.phase = PhaseModelType::Enthalpy;
@@ -38,7 +39,8 @@ double stefanError(const Material& m, double T_wall, double T_liquid, double dx,
     if (s100) *s100 = s;
   }
   std::printf("%s: lambda %.4f, s(100 us) exact %.3f um, SPH %.3f um, worst error over 10-100 us %.2f %%\n",
-              m.name.c_str(), exact.lambda(), 1e6 * exact.front(100e-6), s100 ? 1e6 * *s100 : 0.0, 100 * worst);
+              m.name.c_str(), exact.lambda(), 1e6 * exact.front(100e-6), s100 ? 1e6 * *s100 : 0.0,
+              100 * worst);
   return worst;
 }
 

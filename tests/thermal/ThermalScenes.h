@@ -50,9 +50,11 @@ inline Case surfaceDropCase(SurfaceTensionModel model, int dimension, double dx)
 /// The case's scene with every fluid particle frozen, solved periodically over x in [-W/2, W/2).
 inline std::unique_ptr<Solver2> frozenColumn(const Case& c, double width) {
   const CubicSpline<2> k(c.smoothingLength());
-  Scene<2> s = buildScene<2>(c, [&](double r) { return k.W(r); }, k.support());
+  Scene<2> s = buildScene<2>(
+      c, [&](double r) { return k.W(r); }, k.support());
   for (std::size_t i = 0; i < s.particles.fluidCount(); ++i) s.particles.frozen[i] = 1;
-  return std::make_unique<Solver2>(c, std::move(s), [&](CellGrid<2>& g) { g.setPeriodic(0, -0.5 * width, 0.5 * width); });
+  return std::make_unique<Solver2>(c, std::move(s),
+                                   [&](CellGrid<2>& g) { g.setPeriodic(0, -0.5 * width, 0.5 * width); });
 }
 
 inline void runTo(Simulation& sim, double t) {

@@ -42,8 +42,8 @@ TEST(CaseReader, ReadsValuesAndConvertsDegrees) {
 }
 
 TEST(CaseReader, MaterialFileThenCaseOverrides) {
-  const Case c = readCaseString("[material]\nfile = \"materials/ysz.toml\"\nsurface_tension = 0.5\n", "t.toml",
-                                {}, kSource + "/cases");
+  const Case c = readCaseString("[material]\nfile = \"materials/ysz.toml\"\nsurface_tension = 0.5\n",
+                                "t.toml", {}, kSource + "/cases");
   EXPECT_EQ(c.material.name, "YSZ");
   EXPECT_DOUBLE_EQ(c.material.density, 5890.0);
   EXPECT_DOUBLE_EQ(c.material.latent_heat, 7.07e5);
@@ -73,9 +73,10 @@ TEST(CaseReader, WrongTypeAndRange) {
 }
 
 TEST(CaseReader, OverridesFromCommandLine) {
-  const Case c = readCaseString("[droplet]\ndiameter = 6e-5\n", "t.toml",
-                                {parseOverride("droplet.diameter=3e-5"), parseOverride("numerics.kernel=wendland_c4"),
-                                 parseOverride("physics.gravity=[0,0,-9.81]")});
+  const Case c =
+      readCaseString("[droplet]\ndiameter = 6e-5\n", "t.toml",
+                     {parseOverride("droplet.diameter=3e-5"), parseOverride("numerics.kernel=wendland_c4"),
+                      parseOverride("physics.gravity=[0,0,-9.81]")});
   EXPECT_DOUBLE_EQ(c.droplet.diameter, 3e-5);
   EXPECT_EQ(c.numerics.kernel, KernelType::WendlandC4);
   EXPECT_DOUBLE_EQ(c.physics.gravity[2], -9.81);
@@ -86,13 +87,16 @@ TEST(CaseReader, OverridesFromCommandLine) {
 }
 
 TEST(CaseReader, CrossKeyChecks) {
-  EXPECT_NE(errorOf("dimension = 2\n[droplet]\nshape = \"sphere\"\n").find("droplet.shape"), std::string::npos);
-  EXPECT_NE(errorOf("[time]\nend = 1e-6\noutput_interval = 2e-6\n").find("time.output_interval"), std::string::npos);
+  EXPECT_NE(errorOf("dimension = 2\n[droplet]\nshape = \"sphere\"\n").find("droplet.shape"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[time]\nend = 1e-6\noutput_interval = 2e-6\n").find("time.output_interval"),
+            std::string::npos);
 }
 
 TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {
   const Case a = readCaseString(
-      "name = \"rt\"\ndimension = 3\n[material]\nfile = \"materials/ysz.toml\"\n[droplet]\nimpact_angle = 45\n"
+      "name = \"rt\"\ndimension = 3\n[material]\nfile = \"materials/ysz.toml\"\n[droplet]\nimpact_angle = "
+      "45\n"
       "[[fluid_box]]\nmin = [0, 0, 0]\nmax = [1e-4, 1e-4, 1e-4]\n",
       "t.toml", {}, kSource + "/cases");
   auto withoutComments = [](const std::string& t) {
@@ -112,11 +116,13 @@ TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {
 }
 
 TEST(CaseReader, FormatDocIsCurrent) {
-  if (std::getenv("SPLAT_UPDATE_DOCS")) std::ofstream(kSource + "/docs/case-format.md") << caseFormatMarkdown();
+  if (std::getenv("SPLAT_UPDATE_DOCS"))
+    std::ofstream(kSource + "/docs/case-format.md") << caseFormatMarkdown();
   std::ifstream in(kSource + "/docs/case-format.md");
   ASSERT_TRUE(in) << "docs/case-format.md is missing; regenerate with `splatsph case-format`";
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(doc, caseFormatMarkdown()) << "docs/case-format.md is stale: rerun this test with SPLAT_UPDATE_DOCS=1";
+  EXPECT_EQ(doc, caseFormatMarkdown())
+      << "docs/case-format.md is stale: rerun this test with SPLAT_UPDATE_DOCS=1";
 }
 
 // Enum names outside the reader (calibration files, the benchmark table) are the schema's own.

@@ -3,7 +3,6 @@
 // vtkWendlandQuinticKernel (VTK's name for the (1 - q/2)^4 (1 + 2q) Wendland function), in 2D and
 // 3D: W = NormFactor F(r/h) and dW/dr = NormFactor F'(r/h) / h to round-off, with h = SpatialStep.
 #include <gtest/gtest.h>
-
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -47,8 +46,8 @@ void compare(int dim, const char* name) {
     worst_w = std::max(worst_w, std::abs(ours.W(r) - w_vtk) / scale_w);
     if (k > 0) worst_g = std::max(worst_g, std::abs(ours.gradFactor(r) * r - dw_vtk) / scale_g);
   }
-  std::printf("%s %dD: max |W - W_vtk| / W(0) = %.1e, max |dW/dr - VTK| / scale = %.1e (NormFactor %.6e)\n", name,
-              dim, worst_w, worst_g, vk->GetNormFactor());
+  std::printf("%s %dD: max |W - W_vtk| / W(0) = %.1e, max |dW/dr - VTK| / scale = %.1e (NormFactor %.6e)\n",
+              name, dim, worst_w, worst_g, vk->GetNormFactor());
   EXPECT_LT(worst_w, 1e-12) << name << " " << dim << "D";
   EXPECT_LT(worst_g, 1e-12) << name << " " << dim << "D";
 }

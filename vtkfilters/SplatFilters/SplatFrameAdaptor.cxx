@@ -19,25 +19,35 @@
 
 #include "metrics/SubstrateFrame.h"
 
-namespace splat::vtkadapt {
-namespace {
+namespace splat::vtkadapt
+{
+namespace
+{
 
-using metrics::FrameInfo;
 using metrics::FrameDroplets;
+using metrics::FrameInfo;
 
-bool parallel(vtkMultiProcessController* c) { return c && c->GetNumberOfProcesses() > 1; }
+bool parallel(vtkMultiProcessController* c)
+{
+  return c && c->GetNumberOfProcesses() > 1;
+}
 
 // Field-data value and presence flag; absent -> -inf so that MAX over ranks picks a present one.
-void fieldValues(vtkFieldData* fd, const char* name, int components, double* out) {
+void fieldValues(vtkFieldData* fd, const char* name, int components, double* out)
+{
   vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
   for (int k = 0; k < components; ++k)
     out[k] = (a && a->GetNumberOfTuples() > 0 && a->GetNumberOfComponents() >= components)
-                 ? a->GetComponent(0, k) : -std::numeric_limits<double>::infinity();
+      ? a->GetComponent(0, k)
+      : -std::numeric_limits<double>::infinity();
 }
 
-vtkDataArray* requiredArray(vtkPointSet* data, const char* name) {
+vtkDataArray* requiredArray(vtkPointSet* data, const char* name)
+{
   vtkDataArray* a = data->GetPointData()->GetArray(name);
-  if (!a) throw FrameError(std::string("frame has no point array '") + name + "' (docs/output-format.md)");
+  if (!a)
+    throw FrameError(
+      std::string("frame has no point array '") + name + "' (docs/output-format.md)");
   if (a->GetNumberOfTuples() != data->GetNumberOfPoints())
     throw FrameError(std::string("point array '") + name + "' has the wrong number of tuples");
   return a;
@@ -45,30 +55,34 @@ vtkDataArray* requiredArray(vtkPointSet* data, const char* name) {
 
 template <typename T>
 std::vector<T> gatherv(vtkMultiProcessController* c, const std::vector<T>& local, int width,
-                       const std::vector<vtkIdType>& counts) {
+  const std::vector<vtkIdType>& counts)
+{
   const int n = c->GetNumberOfProcesses();
   std::vector<vtkIdType> lengths(n), offsets(n);
   vtkIdType total = 0;
-  for (int r = 0; r < n; ++r) {
+  for (int r = 0; r < n; ++r)
+  {
     lengths[r] = counts[r] * width;
     offsets[r] = total;
     total += lengths[r];
   }
   std::vector<T> out(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
   T dummy{};
-  c->AllGatherV(local.empty() ? &dummy : local.data(), out.data(), static_cast<vtkIdType>(local.size()),
-                lengths.data(), offsets.data());
+  c->AllGatherV(local.empty() ? &dummy : local.data(), out.data(),
+    static_cast<vtkIdType>(local.size()), lengths.data(), offsets.data());
   out.resize(static_cast<std::size_t>(total));
   return out;
 }
 
-}  // namespace
+} // namespace
 
-int processCount(vtkMultiProcessController* controller) {
+int processCount(vtkMultiProcessController* controller)
+{
   return controller ? controller->GetNumberOfProcesses() : 1;
 }
 
-FrameInfo readFrameInfo(vtkDataObject* data, vtkMultiProcessController* controller) {
+FrameInfo readFrameInfo(vtkDataObject* data, vtkMultiProcessController* controller)
+{
   vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
   // Layout: TimeValue Step Dimension ParticleSpacing SmoothingLength DropletDiameter ImpactAngle
   //         SubstrateOrigin(3) SubstrateNormal(3)
@@ -82,7 +96,8 @@ FrameInfo readFrameInfo(vtkDataObject* data, vtkMultiProcessController* controll
   fieldValues(fd, "ImpactAngle", 1, v + 6);
   fieldValues(fd, "SubstrateOrigin", 3, v + 7);
   fieldValues(fd, "SubstrateNormal", 3, v + 10);
-  if (parallel(controller)) {
+  if (parallel(controller))
+  {
     double g[13];
     controller->AllReduce(v, g, 13, vtkCommunicator::MAX_OP);
     std::copy(g, g + 13, v);
@@ -92,63 +107,82 @@ FrameInfo readFrameInfo(vtkDataObject* data, vtkMultiProcessController* controll
   if (!present(v[3]) || !(v[3] > 0.0))
     throw FrameError("frame field data has no positive 'ParticleSpacing' (docs/output-format.md)");
   info.spacing = v[3];
-  if (present(v[2])) {
+  if (present(v[2]))
+  {
     info.dimension = static_cast<int>(std::lround(v[2]));
     if (info.dimension != 2 && info.dimension != 3)
-      throw FrameError("frame field data 'Dimension' = " + std::to_string(v[2]) + " (allowed: 2 or 3)");
+      throw FrameError(
+        "frame field data 'Dimension' = " + std::to_string(v[2]) + " (allowed: 2 or 3)");
   }
-  if (present(v[0])) info.time = v[0];
-  if (present(v[1])) info.step = std::lround(v[1]);
+  if (present(v[0]))
+    info.time = v[0];
+  if (present(v[1]))
+    info.step = std::lround(v[1]);
   info.smoothingLength = present(v[4]) && v[4] > 0.0 ? v[4] : 1.3 * info.spacing;
-  if (present(v[5])) info.dropletDiameter = v[5];
-  if (present(v[6])) info.impactAngleDeg = v[6];
-  if (present(v[7])) info.substrateOrigin = {v[7], v[8], v[9]};
-  if (present(v[10])) info.substrateNormal = {v[10], v[11], v[12]};
+  if (present(v[5]))
+    info.dropletDiameter = v[5];
+  if (present(v[6]))
+    info.impactAngleDeg = v[6];
+  if (present(v[7]))
+    info.substrateOrigin = { v[7], v[8], v[9] };
+  if (present(v[10]))
+    info.substrateNormal = { v[10], v[11], v[12] };
   return info;
 }
 
-std::vector<char> dropletMask(vtkPointSet* data) {
+std::vector<char> dropletMask(vtkPointSet* data)
+{
   const vtkIdType n = data->GetNumberOfPoints();
   std::vector<char> mask(static_cast<std::size_t>(n), 1);
-  if (vtkDataArray* kind = data->GetPointData()->GetArray("Kind")) {
+  if (vtkDataArray* kind = data->GetPointData()->GetArray("Kind"))
+  {
     const auto range = vtk::DataArrayValueRange<1>(kind);
-    for (vtkIdType i = 0; i < n; ++i) mask[i] = range[i] == 0 ? 1 : 0;
+    for (vtkIdType i = 0; i < n; ++i)
+      mask[i] = range[i] == 0 ? 1 : 0;
   }
   return mask;
 }
 
-FrameDroplets extractDroplets(vtkPointSet* data, const FrameInfo& info) {
+FrameDroplets extractDroplets(vtkPointSet* data, const FrameInfo& info)
+{
   FrameDroplets set;
   set.info = info;
-  if (!data || data->GetNumberOfPoints() == 0) return set;
+  if (!data || data->GetNumberOfPoints() == 0)
+    return set;
   const auto mass = vtk::DataArrayValueRange<1>(requiredArray(data, "Mass"));
   const auto rho = vtk::DataArrayValueRange<1>(requiredArray(data, "Density"));
   const auto lf = vtk::DataArrayValueRange<1>(requiredArray(data, "LiquidFraction"));
   const auto phase = vtk::DataArrayValueRange<1>(requiredArray(data, "Phase"));
   const std::vector<char> droplet = dropletMask(data);
-  vtkDataArray* ejected = data->GetPointData()->GetArray("Ejected");  // optional (phase model runs)
+  vtkDataArray* ejected = data->GetPointData()->GetArray("Ejected"); // optional (phase model runs)
   set.ejectedKnown = ejected != nullptr;
   vtkPoints* pts = data->GetPoints();
   double x[3];
-  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i) {
-    if (!droplet[i]) continue;
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    if (!droplet[i])
+      continue;
     pts->GetPoint(i, x);
-    set.add({x[0], x[1], x[2]}, mass[i], rho[i], lf[i], static_cast<int>(std::lround(phase[i])),
-            ejected && ejected->GetComponent(i, 0) > 0.5 ? 1 : 0);
+    set.add({ x[0], x[1], x[2] }, mass[i], rho[i], lf[i], static_cast<int>(std::lround(phase[i])),
+      ejected && ejected->GetComponent(i, 0) > 0.5 ? 1 : 0);
   }
   return set;
 }
 
-FrameDroplets gatherParticles(const FrameDroplets& local, vtkMultiProcessController* controller,
-                              std::size_t* offset) {
-  if (offset) *offset = 0;
-  if (!parallel(controller)) return local;
+FrameDroplets gatherParticles(
+  const FrameDroplets& local, vtkMultiProcessController* controller, std::size_t* offset)
+{
+  if (offset)
+    *offset = 0;
+  if (!parallel(controller))
+    return local;
   const int n = controller->GetNumberOfProcesses();
   const vtkIdType mine = static_cast<vtkIdType>(local.size());
   std::vector<vtkIdType> counts(n);
   controller->AllGather(&mine, counts.data(), 1);
   if (offset)
-    for (int r = 0; r < controller->GetLocalProcessId(); ++r) *offset += static_cast<std::size_t>(counts[r]);
+    for (int r = 0; r < controller->GetLocalProcessId(); ++r)
+      *offset += static_cast<std::size_t>(counts[r]);
   FrameDroplets all;
   all.info = local.info;
   all.position = gatherv(controller, local.position, 3, counts);
@@ -161,16 +195,19 @@ FrameDroplets gatherParticles(const FrameDroplets& local, vtkMultiProcessControl
   return all;
 }
 
-std::vector<int> clusterLabels(const FrameDroplets& set, double linkLength) {
+std::vector<int> clusterLabels(const FrameDroplets& set, double linkLength)
+{
   std::vector<int> labels(set.size(), 0);
-  if (set.size() == 0) return labels;
+  if (set.size() == 0)
+    return labels;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(static_cast<vtkIdType>(set.size()));
   vtkNew<vtkIdTypeArray> index;
   index->SetName("SplatIndex");
   index->SetNumberOfTuples(static_cast<vtkIdType>(set.size()));
-  for (std::size_t i = 0; i < set.size(); ++i) {
+  for (std::size_t i = 0; i < set.size(); ++i)
+  {
     pts->SetPoint(static_cast<vtkIdType>(i), set.point(i));
     index->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
   }
@@ -193,4 +230,4 @@ std::vector<int> clusterLabels(const FrameDroplets& set, double linkLength) {
   return labels;
 }
 
-}  // namespace splat::vtkadapt
+} // namespace splat::vtkadapt

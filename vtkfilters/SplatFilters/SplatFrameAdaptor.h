@@ -15,10 +15,12 @@ class vtkMultiProcessController;
 class vtkPointSet;
 class vtkPolyData;
 
-namespace splat::vtkadapt {
+namespace splat::vtkadapt
+{
 
 /// Thrown for a frame that breaks the contract (missing array, wrong Dimension...).
-class FrameError : public std::runtime_error {
+class FrameError : public std::runtime_error
+{
 public:
   using std::runtime_error::runtime_error;
 };
@@ -37,19 +39,21 @@ std::vector<char> dropletMask(vtkPointSet* data);
 
 /// Every rank's droplets concatenated in rank order, on every rank; `offset` receives the index
 /// of this rank's first particle in the result.
-metrics::FrameDroplets gatherParticles(const metrics::FrameDroplets& local,
-                                       vtkMultiProcessController* controller, std::size_t* offset);
+metrics::FrameDroplets gatherParticles(
+  const metrics::FrameDroplets& local, vtkMultiProcessController* controller, std::size_t* offset);
 
 /// Cluster labels (0..K-1) by vtkEuclideanClusterExtraction with the given link length.
 std::vector<int> clusterLabels(const metrics::FrameDroplets& set, double linkLength);
 
-struct PhaseFrontResult {
-  metrics::HeightStats heights;  ///< front height above the substrate
-  vtkPolyData* front = nullptr;  ///< the iso-line/surface (caller owns; nullptr unless requested)
-  vtkImageData* grid = nullptr;  ///< the interpolated grid (caller owns; nullptr unless requested)
+struct PhaseFrontResult
+{
+  metrics::HeightStats heights; ///< front height above the substrate
+  vtkPolyData* front = nullptr; ///< the iso-line/surface (caller owns; nullptr unless requested)
+  vtkImageData* grid = nullptr; ///< the interpolated grid (caller owns; nullptr unless requested)
 };
 
-struct PhaseFrontOptions {
+struct PhaseFrontOptions
+{
   double level = 0.5;            ///< liquid-fraction iso-value
   double gridSpacing = 0.0;      ///< default: ParticleSpacing
   double smoothingLength = 0.0;  ///< default: SmoothingLength (else 1.3 dx)
@@ -60,10 +64,10 @@ struct PhaseFrontOptions {
 /// SPH interpolation (vtkSPHInterpolator, cubic kernel) of LiquidFraction onto a grid, summed over
 /// the ranks before normalising, then contoured at `level` (vtkContourFilter) and clipped to
 /// where the Shepard sum reaches `shepardThreshold` (so the free surface gives no front).
-PhaseFrontResult computePhaseFront(const metrics::FrameDroplets& local, vtkMultiProcessController* controller,
-                                   const PhaseFrontOptions& options);
+PhaseFrontResult computePhaseFront(const metrics::FrameDroplets& local,
+  vtkMultiProcessController* controller, const PhaseFrontOptions& options);
 
 /// Number of processes of the controller (1 for nullptr).
 int processCount(vtkMultiProcessController* controller);
 
-}  // namespace splat::vtkadapt
+} // namespace splat::vtkadapt

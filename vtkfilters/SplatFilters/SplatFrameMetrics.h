@@ -4,22 +4,25 @@
 #include "SplatFrameAdaptor.h"
 #include "metrics/SplatMetrics.h"
 
-namespace splat::vtkadapt {
+namespace splat::vtkadapt
+{
 
-struct FrameMetricsOptions {
-  double linkLength = 0.0;        ///< 0: 1.5 dx
+struct FrameMetricsOptions
+{
+  double linkLength = 0.0; ///< 0: 1.5 dx
   metrics::MetricsOptions metrics;
   bool computeFront = true;
   PhaseFrontOptions front;
 };
 
 /// Throws FrameError for a frame that breaks the contract.
-metrics::MetricsRow computeFrameMetrics(vtkDataObject* data, vtkMultiProcessController* controller,
-                                        const FrameMetricsOptions& options);
+metrics::MetricsRow computeFrameMetrics(
+  vtkDataObject* data, vtkMultiProcessController* controller, const FrameMetricsOptions& options);
 
 /// Default link length: 1.5 dx (docs/metrics.md, "Parameters and their defaults").
-inline double linkLengthFor(const metrics::FrameInfo& info, double requested) {
+inline double linkLengthFor(const metrics::FrameInfo& info, double requested)
+{
   return requested > 0.0 ? requested : 1.5 * info.spacing;
 }
 
-}  // namespace splat::vtkadapt
+} // namespace splat::vtkadapt

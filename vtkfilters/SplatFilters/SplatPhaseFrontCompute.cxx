@@ -21,12 +21,15 @@
 
 #include "metrics/SubstrateFrame.h"
 
-namespace splat::vtkadapt {
-namespace {
+namespace splat::vtkadapt
+{
+namespace
+{
 
 using metrics::FrameDroplets;
 
-vtkNew<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& values) {
+vtkNew<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& values)
+{
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
   a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
@@ -35,36 +38,44 @@ vtkNew<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& 
 }
 
 // Global bounds of the droplet particles; false when no rank has a particle.
-bool globalBounds(const FrameDroplets& local, vtkMultiProcessController* c, std::array<double, 6>& b) {
+bool globalBounds(
+  const FrameDroplets& local, vtkMultiProcessController* c, std::array<double, 6>& b)
+{
   // min of (x, y, z, -x, -y, -z)
   double m[6];
   std::fill(m, m + 6, std::numeric_limits<double>::max());
   for (std::size_t i = 0; i < local.size(); ++i)
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k)
+    {
       m[k] = std::min(m[k], local.point(i)[k]);
       m[k + 3] = std::min(m[k + 3], -local.point(i)[k]);
     }
-  if (c && c->GetNumberOfProcesses() > 1) {
+  if (c && c->GetNumberOfProcesses() > 1)
+  {
     double g[6];
     c->AllReduce(m, g, 6, vtkCommunicator::MIN_OP);
     std::copy(g, g + 6, m);
   }
-  if (m[0] > m[3] * -1.0) return false;
-  b = {m[0], -m[3], m[1], -m[4], m[2], -m[5]};
+  if (m[0] > m[3] * -1.0)
+    return false;
+  b = { m[0], -m[3], m[1], -m[4], m[2], -m[5] };
   return true;
 }
 
 // Unnormalised sums sum(V W f) and sum(V W) of this rank's particles on the grid points.
 void localSums(const FrameDroplets& local, vtkImageData* grid, double h, int dimension,
-               std::vector<double>& weighted, std::vector<double>& shepard) {
+  std::vector<double>& weighted, std::vector<double>& shepard)
+{
   const auto n = static_cast<std::size_t>(grid->GetNumberOfPoints());
   weighted.assign(n, 0.0);
   shepard.assign(n, 0.0);
-  if (local.size() == 0) return;
+  if (local.size() == 0)
+    return;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(static_cast<vtkIdType>(local.size()));
-  for (std::size_t i = 0; i < local.size(); ++i) pts->SetPoint(static_cast<vtkIdType>(i), local.point(i));
+  for (std::size_t i = 0; i < local.size(); ++i)
+    pts->SetPoint(static_cast<vtkIdType>(i), local.point(i));
   vtkNew<vtkPolyData> source;
   source->SetPoints(pts);
   source->GetPointData()->AddArray(doubleArray("LiquidFraction", local.liquidFraction));
@@ -82,7 +93,7 @@ void localSums(const FrameDroplets& local, vtkImageData* grid, double h, int dim
   sph->SetDensityArrayName("Density");
   sph->AddExcludedArray("Mass");
   sph->AddExcludedArray("Density");
-  sph->ShepardNormalizationOff();  // normalised after the sums over the ranks
+  sph->ShepardNormalizationOff(); // normalised after the sums over the ranks
   sph->ComputeShepardSumOn();
   sph->SetShepardSumArrayName("ShepardSum");
   sph->SetNullPointsStrategyToNullValue();
@@ -94,23 +105,27 @@ void localSums(const FrameDroplets& local, vtkImageData* grid, double h, int dim
   vtkPointData* pd = sph->GetOutput()->GetPointData();
   vtkDataArray* f = pd->GetArray("LiquidFraction");
   vtkDataArray* w = pd->GetArray("ShepardSum");
-  if (!f || !w) throw FrameError("SPH interpolation produced no LiquidFraction/ShepardSum");
+  if (!f || !w)
+    throw FrameError("SPH interpolation produced no LiquidFraction/ShepardSum");
   const auto fr = vtk::DataArrayValueRange<1>(f);
   const auto wr = vtk::DataArrayValueRange<1>(w);
   std::copy(fr.begin(), fr.end(), weighted.begin());
   std::copy(wr.begin(), wr.end(), shepard.begin());
 }
 
-}  // namespace
+} // namespace
 
-PhaseFrontResult computePhaseFront(const FrameDroplets& local, vtkMultiProcessController* controller,
-                                   const PhaseFrontOptions& options) {
+PhaseFrontResult computePhaseFront(const FrameDroplets& local,
+  vtkMultiProcessController* controller, const PhaseFrontOptions& options)
+{
   PhaseFrontResult result;
   result.heights = metrics::heightStats({});
   std::array<double, 6> bounds{};
-  if (!globalBounds(local, controller, bounds)) return result;
+  if (!globalBounds(local, controller, bounds))
+    return result;
   const double cell = options.gridSpacing > 0.0 ? options.gridSpacing : local.info.spacing;
-  const double h = options.smoothingLength > 0.0 ? options.smoothingLength : local.info.smoothingLength;
+  const double h =
+    options.smoothingLength > 0.0 ? options.smoothingLength : local.info.smoothingLength;
   const metrics::FrontGrid fg = metrics::frontGridFor(bounds, cell, local.info.dimension);
 
   vtkNew<vtkImageData> grid;
@@ -120,21 +135,26 @@ PhaseFrontResult computePhaseFront(const FrameDroplets& local, vtkMultiProcessCo
 
   std::vector<double> weighted, shepard;
   localSums(local, grid, h, local.info.dimension, weighted, shepard);
-  if (controller && controller->GetNumberOfProcesses() > 1) {
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
     std::vector<double> sum(weighted.size());
-    controller->AllReduce(weighted.data(), sum.data(), static_cast<vtkIdType>(sum.size()), vtkCommunicator::SUM_OP);
+    controller->AllReduce(
+      weighted.data(), sum.data(), static_cast<vtkIdType>(sum.size()), vtkCommunicator::SUM_OP);
     weighted.swap(sum);
     sum.assign(shepard.size(), 0.0);
-    controller->AllReduce(shepard.data(), sum.data(), static_cast<vtkIdType>(sum.size()), vtkCommunicator::SUM_OP);
+    controller->AllReduce(
+      shepard.data(), sum.data(), static_cast<vtkIdType>(sum.size()), vtkCommunicator::SUM_OP);
     shepard.swap(sum);
   }
   grid->GetPointData()->AddArray(doubleArray("ShepardSum", shepard));
-  grid->GetPointData()->AddArray(doubleArray("LiquidFraction", metrics::shepardNormalize(weighted, shepard)));
+  grid->GetPointData()->AddArray(
+    doubleArray("LiquidFraction", metrics::shepardNormalize(weighted, shepard)));
   grid->GetPointData()->SetActiveScalars("LiquidFraction");
 
   vtkNew<vtkContourFilter> contour;
   contour->SetInputData(grid);
-  contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LiquidFraction");
+  contour->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LiquidFraction");
   contour->SetValue(0, options.level);
   contour->ComputeScalarsOn();
   contour->Update();
@@ -148,7 +168,7 @@ PhaseFrontResult computePhaseFront(const FrameDroplets& local, vtkMultiProcessCo
   if (iso->GetNumberOfPoints() > 0 && !iso->GetPointData()->GetArray("ShepardSum"))
     throw FrameError("phase front: probing the Shepard sum failed");
   iso->GetPointData()->SetActiveScalars("ShepardSum");
-  vtkNew<vtkClipPolyData> clip;  // keep the front inside the fluid, drop the free surface
+  vtkNew<vtkClipPolyData> clip; // keep the front inside the fluid, drop the free surface
   clip->SetInputData(iso);
   clip->SetValue(options.shepardThreshold);
   clip->Update();
@@ -157,12 +177,14 @@ PhaseFrontResult computePhaseFront(const FrameDroplets& local, vtkMultiProcessCo
   const metrics::SubstrateFrame frame(local.info);
   std::vector<double> heights(static_cast<std::size_t>(front->GetNumberOfPoints()));
   double x[3];
-  for (vtkIdType i = 0; i < front->GetNumberOfPoints(); ++i) {
+  for (vtkIdType i = 0; i < front->GetNumberOfPoints(); ++i)
+  {
     front->GetPoint(i, x);
     heights[static_cast<std::size_t>(i)] = frame.height(x);
   }
   result.heights = metrics::heightStats(heights);
-  if (options.keepGeometry) {
+  if (options.keepGeometry)
+  {
     result.front = vtkPolyData::New();
     result.front->ShallowCopy(front);
     result.front->GetPointData()->SetActiveScalars("LiquidFraction");
@@ -172,4 +194,4 @@ PhaseFrontResult computePhaseFront(const FrameDroplets& local, vtkMultiProcessCo
   return result;
 }
 
-}  // namespace splat::vtkadapt
+} // namespace splat::vtkadapt

@@ -43,7 +43,8 @@ void BuildProfile(vtkPolyData* out, const splat::metrics::SectionProfile& profil
   thickness->SetName("Thickness");
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkIdList> run;
-  auto flush = [&]() {
+  auto flush = [&]()
+  {
     if (run->GetNumberOfIds() > 0)
     {
       lines->InsertNextCell(run);
@@ -108,7 +109,8 @@ int vtkSplatCrossSection::RequestData(
       { this->Normal[0], this->Normal[1], this->Normal[2] } };
     if (this->SectionMode != SECTION_CUSTOM)
     {
-      const std::vector<int> labels = va::clusterLabels(all, va::linkLengthFor(info, this->LinkLength));
+      const std::vector<int> labels =
+        va::clusterLabels(all, va::linkLengthFor(info, this->LinkLength));
       sm::FragmentOptions options;
       options.contactHeight = this->ContactHeight;
       const sm::FragmentResult r = sm::analyzeFragments(all, labels, options);
@@ -167,7 +169,7 @@ int vtkSplatCrossSection::RequestData(
     slab->GetFieldData()->ShallowCopy(input->GetFieldData());
 
     const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-    if (rank == 0)  // the profile is global: one copy
+    if (rank == 0) // the profile is global: one copy
     {
       BuildProfile(profileOut, profile, frame, bin);
     }
@@ -191,8 +193,10 @@ void vtkSplatCrossSection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SectionMode: " << this->SectionMode << "\n";
-  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2] << "\n";
-  os << indent << "Normal: " << this->Normal[0] << " " << this->Normal[1] << " " << this->Normal[2] << "\n";
+  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
+     << "\n";
+  os << indent << "Normal: " << this->Normal[0] << " " << this->Normal[1] << " " << this->Normal[2]
+     << "\n";
   os << indent << "SlabWidth: " << this->SlabWidth << "\n";
   os << indent << "BinSize: " << this->BinSize << "\n";
   os << indent << "LinkLength: " << this->LinkLength << "\n";

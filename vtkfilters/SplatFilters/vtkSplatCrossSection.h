@@ -20,7 +20,7 @@
 #ifndef vtkSplatCrossSection_h
 #define vtkSplatCrossSection_h
 
-#include "SplatFiltersModule.h"  // for export macro
+#include "SplatFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkMultiProcessController;
@@ -34,9 +34,9 @@ public:
 
   enum SectionModes
   {
-    SECTION_XX = 0,      ///< through the centroid along the tangential impact direction
-    SECTION_YY = 1,      ///< through the centroid, perpendicular to X-X'
-    SECTION_CUSTOM = 2   ///< Origin and Normal given by the user
+    SECTION_XX = 0,    ///< through the centroid along the tangential impact direction
+    SECTION_YY = 1,    ///< through the centroid, perpendicular to X-X'
+    SECTION_CUSTOM = 2 ///< Origin and Normal given by the user
   };
 
   ///@{
@@ -92,14 +92,14 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SectionMode = SECTION_XX;          // plane choice
-  double Origin[3] = { 0.0, 0.0, 0.0 };  // custom plane point
-  double Normal[3] = { 0.0, 1.0, 0.0 };  // custom plane normal
-  double SlabWidth = 0.0;                // slab full width (0: derived)
-  double BinSize = 0.0;                  // profile bin (0: derived)
-  double LinkLength = 0.0;               // clustering link length (0: derived)
-  double ContactHeight = 0.0;            // substrate contact height (0: derived)
-  vtkMultiProcessController* Controller = nullptr;  // reductions over ranks
+  int SectionMode = SECTION_XX;                    // plane choice
+  double Origin[3] = { 0.0, 0.0, 0.0 };            // custom plane point
+  double Normal[3] = { 0.0, 1.0, 0.0 };            // custom plane normal
+  double SlabWidth = 0.0;                          // slab full width (0: derived)
+  double BinSize = 0.0;                            // profile bin (0: derived)
+  double LinkLength = 0.0;                         // clustering link length (0: derived)
+  double ContactHeight = 0.0;                      // substrate contact height (0: derived)
+  vtkMultiProcessController* Controller = nullptr; // reductions over ranks
 
 private:
   vtkSplatCrossSection(const vtkSplatCrossSection&) = delete;

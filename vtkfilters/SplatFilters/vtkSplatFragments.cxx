@@ -70,7 +70,8 @@ int vtkSplatFragments::RequestData(
     const splat::metrics::FrameDroplets local = va::extractDroplets(input, info);
     std::size_t offset = 0;
     const splat::metrics::FrameDroplets all = va::gatherParticles(local, this->Controller, &offset);
-    const std::vector<int> labels = va::clusterLabels(all, va::linkLengthFor(info, this->LinkLength));
+    const std::vector<int> labels =
+      va::clusterLabels(all, va::linkLengthFor(info, this->LinkLength));
     splat::metrics::FragmentOptions options;
     options.contactHeight = this->ContactHeight;
     options.minFragmentParticles = this->MinFragmentParticles;
@@ -98,8 +99,9 @@ int vtkSplatFragments::RequestData(
       const auto& c = r.clusters[static_cast<std::size_t>(label)];
       clusterId->SetValue(i, label);
       role->SetValue(i,
-        label == r.mainLabel ? 0
-                             : (c.particles >= static_cast<std::size_t>(options.minFragmentParticles) ? 1 : 2));
+        label == r.mainLabel
+          ? 0
+          : (c.particles >= static_cast<std::size_t>(options.minFragmentParticles) ? 1 : 2));
     }
     output->GetPointData()->AddArray(clusterId);
     output->GetPointData()->AddArray(role);

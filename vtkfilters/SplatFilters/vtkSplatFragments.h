@@ -24,7 +24,7 @@
 #ifndef vtkSplatFragments_h
 #define vtkSplatFragments_h
 
-#include "SplatFiltersModule.h"  // for export macro
+#include "SplatFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkMultiProcessController;
@@ -73,11 +73,11 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double LinkLength = 0.0;        // clustering link length (0: derived)
-  double ContactHeight = 0.0;     // substrate contact height (0: derived)
-  int MinFragmentParticles = 5;   // ejecta size limit
-  double SplashThreshold = 0.01;  // ejected mass fraction for a splash
-  vtkMultiProcessController* Controller = nullptr;  // reductions over ranks
+  double LinkLength = 0.0;                         // clustering link length (0: derived)
+  double ContactHeight = 0.0;                      // substrate contact height (0: derived)
+  int MinFragmentParticles = 5;                    // ejecta size limit
+  double SplashThreshold = 0.01;                   // ejected mass fraction for a splash
+  vtkMultiProcessController* Controller = nullptr; // reductions over ranks
 
 private:
   vtkSplatFragments(const vtkSplatFragments&) = delete;

@@ -19,9 +19,9 @@ vtkCxxSetObjectMacro(vtkSplatMetrics, Controller, vtkMultiProcessController);
 
 struct vtkSplatMetrics::Internals
 {
-  std::vector<double> TimeSteps;                    // input time steps
-  std::size_t CurrentIndex = 0;                     // step being computed in the over-time walk
-  std::vector<splat::metrics::MetricsRow> Rows;     // rows computed so far
+  std::vector<double> TimeSteps;                // input time steps
+  std::size_t CurrentIndex = 0;                 // step being computed in the over-time walk
+  std::vector<splat::metrics::MetricsRow> Rows; // rows computed so far
 };
 
 namespace

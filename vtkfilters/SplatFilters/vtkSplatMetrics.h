@@ -25,10 +25,10 @@
 #ifndef vtkSplatMetrics_h
 #define vtkSplatMetrics_h
 
-#include "SplatFiltersModule.h"  // for export macro
+#include "SplatFiltersModule.h" // for export macro
 #include "vtkTableAlgorithm.h"
 
-#include <memory>  // for std::unique_ptr
+#include <memory> // for std::unique_ptr
 
 class vtkMultiProcessController;
 
@@ -46,7 +46,8 @@ public:
   ///@}
 
   ///@{
-  /// A cluster touches the substrate if a particle centre is this close to it, m (0: ParticleSpacing).
+  /// A cluster touches the substrate if a particle centre is this close to it, m (0:
+  /// ParticleSpacing).
   vtkSetClampMacro(ContactHeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ContactHeight, double);
   ///@}
@@ -111,25 +112,25 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double LinkLength = 0.0;           // clustering link length (0: derived)
-  double ContactHeight = 0.0;        // substrate contact height (0: derived)
-  int MinFragmentParticles = 5;      // ejecta size limit
-  double SplashThreshold = 0.01;     // ejected mass fraction for a splash
-  double FootprintCellSize = 0.0;    // footprint grid cell (0: derived)
-  bool FootprintCloseGaps = true;    // closing + hole filling of the footprint
-  bool ComputeFrontHeight = true;    // run the phase front
-  double FrontGridSpacing = 0.0;     // phase-front grid (0: derived)
-  bool OverTime = false;             // one row per time step
-  vtkMultiProcessController* Controller = nullptr;  // reductions over ranks
+  double LinkLength = 0.0;                         // clustering link length (0: derived)
+  double ContactHeight = 0.0;                      // substrate contact height (0: derived)
+  int MinFragmentParticles = 5;                    // ejecta size limit
+  double SplashThreshold = 0.01;                   // ejected mass fraction for a splash
+  double FootprintCellSize = 0.0;                  // footprint grid cell (0: derived)
+  bool FootprintCloseGaps = true;                  // closing + hole filling of the footprint
+  bool ComputeFrontHeight = true;                  // run the phase front
+  double FrontGridSpacing = 0.0;                   // phase-front grid (0: derived)
+  bool OverTime = false;                           // one row per time step
+  vtkMultiProcessController* Controller = nullptr; // reductions over ranks
 
 private:
   vtkSplatMetrics(const vtkSplatMetrics&) = delete;
   void operator=(const vtkSplatMetrics&) = delete;
 
-  int Rank() const;  // this process's rank in Controller (0 without one)
+  int Rank() const; // this process's rank in Controller (0 without one)
 
   struct Internals;
-  std::unique_ptr<Internals> Internal;  // time steps and rows of the over-time walk
+  std::unique_ptr<Internals> Internal; // time steps and rows of the over-time walk
 };
 
 #endif

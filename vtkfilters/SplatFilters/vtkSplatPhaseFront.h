@@ -24,7 +24,7 @@
 #ifndef vtkSplatPhaseFront_h
 #define vtkSplatPhaseFront_h
 
-#include "SplatFiltersModule.h"  // for export macro
+#include "SplatFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkMultiProcessController;
@@ -73,11 +73,11 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double LiquidFractionLevel = 0.5;  // iso-value
-  double GridSpacing = 0.0;          // grid spacing (0: derived)
-  double SmoothingLength = 0.0;      // kernel h (0: derived)
-  double ShepardSumThreshold = 0.5;  // coverage needed to keep the front
-  vtkMultiProcessController* Controller = nullptr;  // reductions over ranks
+  double LiquidFractionLevel = 0.5;                // iso-value
+  double GridSpacing = 0.0;                        // grid spacing (0: derived)
+  double SmoothingLength = 0.0;                    // kernel h (0: derived)
+  double ShepardSumThreshold = 0.5;                // coverage needed to keep the front
+  vtkMultiProcessController* Controller = nullptr; // reductions over ranks
 
 private:
   vtkSplatPhaseFront(const vtkSplatPhaseFront&) = delete;

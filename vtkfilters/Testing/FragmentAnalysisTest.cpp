@@ -67,9 +67,9 @@ TEST(FragmentAnalysis, ClustersBelowTheSizeLimitAreDebris) {
 TEST(FragmentAnalysis, MainSplatIsTheLargestClusterTouchingTheSubstrate) {
   FrameDroplets s;
   s.info = frameInfo(3, 1e-6, 20e-6);
-  addBlock(s, {0.0, 0.0, 0.5e-6}, 5, 5, 2);     // 50 on the substrate
+  addBlock(s, {0.0, 0.0, 0.5e-6}, 5, 5, 2);  // 50 on the substrate
   std::vector<int> labels(s.size(), 0);
-  addBlock(s, {0.0, 0.0, 30e-6}, 6, 6, 6);      // 216 in the air
+  addBlock(s, {0.0, 0.0, 30e-6}, 6, 6, 6);  // 216 in the air
   labels.resize(s.size(), 1);
   const FragmentResult r = analyzeFragments(s, labels, FragmentOptions{});
   EXPECT_EQ(r.mainLabel, 0);

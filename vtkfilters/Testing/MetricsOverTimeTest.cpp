@@ -4,17 +4,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
-
-#include "vtkPVDReader.h"
-#include "vtkSplatMetrics.h"
-#include "vtkXMLPolyDataWriter.h"
+#include <sstream>
 
 #include "FilterTestUtilities.h"
 #include "SplatMetricsCommand.h"
 #include "SyntheticFrame.h"
+#include "vtkPVDReader.h"
+#include "vtkSplatMetrics.h"
+#include "vtkXMLPolyDataWriter.h"
 
 namespace {
 
@@ -31,7 +29,8 @@ fs::path writeSeries(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir / "frames");
   std::ofstream pvd(dir / (name + ".pvd"));
-  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+         "byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
   for (int f = 0; f < 3; ++f) {
     splat::metrics::FrameDroplets s;
@@ -155,7 +154,8 @@ TEST(MetricsCommand, BadInputNamesTheFile) {
   std::ofstream(garbage) << "not xml";
   EXPECT_THROW(splat::runMetricsCommand(garbage.string(), "", "", log), splat::MetricsInputError);
   const fs::path pvd = writeSeries("unwritable");
-  EXPECT_THROW(splat::runMetricsCommand(pvd.string(), "/nonexistent/dir/m.csv", "", log), splat::MetricsOutputError);
+  EXPECT_THROW(splat::runMetricsCommand(pvd.string(), "/nonexistent/dir/m.csv", "", log),
+               splat::MetricsOutputError);
 }
 
 }  // namespace

@@ -12,7 +12,8 @@ namespace splat::metrics {
 namespace {
 
 // `liquid` and `mushy` particles in the deposit (of 20), plus `ejecta_unsolid` in frozen ejecta.
-MetricsRow row(double t, double D, int liquid, int mushy, double ejected, bool splashed, int ejecta_unsolid = 0) {
+MetricsRow row(double t, double D, int liquid, int mushy, double ejected, bool splashed,
+               int ejecta_unsolid = 0) {
   MetricsRow r;
   r.deposit = 20;
   r.depositUnsolid = static_cast<std::size_t>(liquid + mushy);
@@ -58,15 +59,17 @@ TEST(MetricsTable, SummaryHasTheRequiredKeysAndValues) {
 }
 
 TEST(MetricsTable, SolidificationTimeIsNullWhenLiquidRemains) {
-  const nlohmann::json s = summarize(tableOf({row(0.0, 10, 5, 0, 0.0, false), row(1e-5, 12, 0, 1, 0.0, false)}));
+  const nlohmann::json s =
+      summarize(tableOf({row(0.0, 10, 5, 0, 0.0, false), row(1e-5, 12, 0, 1, 0.0, false)}));
   EXPECT_TRUE(s["solidification_time"].is_null());
   EXPECT_FALSE(s["splashed"].get<bool>());
 }
 
 // The reference run's case: the splat froze, frozen liquid ejecta remain (the solver stops them).
 TEST(MetricsTable, SolidificationTimeIsTheSplatsNotTheEjectas) {
-  const nlohmann::json s = summarize(tableOf({row(0.0, 10, 5, 0, 0.0, false, 3), row(1e-5, 12, 0, 1, 0.2, true, 3),
-                                              row(2e-5, 12, 0, 0, 0.2, true, 3), row(3e-5, 12, 0, 0, 0.2, true, 0)}));
+  const nlohmann::json s =
+      summarize(tableOf({row(0.0, 10, 5, 0, 0.0, false, 3), row(1e-5, 12, 0, 1, 0.2, true, 3),
+                         row(2e-5, 12, 0, 0, 0.2, true, 3), row(3e-5, 12, 0, 0, 0.2, true, 0)}));
   EXPECT_DOUBLE_EQ(s["solidification_time"].get<double>(), 2e-5);
   EXPECT_DOUBLE_EQ(s["droplet_solidification_time"].get<double>(), 3e-5);
   const nlohmann::json never = summarize(tableOf({row(0.0, 10, 0, 0, 0.2, true, 3)}));

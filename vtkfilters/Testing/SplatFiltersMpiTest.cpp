@@ -5,15 +5,14 @@
 
 #include <cmath>
 
+#include "FilterTestUtilities.h"
+#include "SyntheticFrame.h"
 #include "vtkMPIController.h"
 #include "vtkPointData.h"
 #include "vtkSplatCrossSection.h"
 #include "vtkSplatFragments.h"
 #include "vtkSplatMetrics.h"
 #include "vtkSplatPhaseFront.h"
-
-#include "FilterTestUtilities.h"
-#include "SyntheticFrame.h"
 
 namespace {
 
@@ -100,7 +99,8 @@ TEST(SplatFiltersMpi, FragmentsEqualTheSerialOnes) {
   vtkTable* a = vtkTable::SafeDownCast(serial->GetOutputDataObject(1));
   vtkTable* b = vtkTable::SafeDownCast(parallel->GetOutputDataObject(1));
   if (gController->GetLocalProcessId() == 0) {
-    for (const char* name : {"Fragments", "EjectedMassFraction", "SauterMeanDiameter", "Splashed", "MainSplatParticles"})
+    for (const char* name :
+         {"Fragments", "EjectedMassFraction", "SauterMeanDiameter", "Splashed", "MainSplatParticles"})
       expectSameValue(cell(a, name), cell(b, name), name);
   } else {
     EXPECT_EQ(b->GetNumberOfRows(), 0);
@@ -129,8 +129,8 @@ TEST(SplatFiltersMpi, PhaseFrontAndSectionEqualTheSerialOnes) {
   parallel->SetInputData(piece(s));
   parallel->Update();
   for (const char* name : {"FrontHeightMin", "FrontHeightMean", "FrontHeightMax"})
-    expectSameValue(field(serial->GetOutput()->GetFieldData(), name), field(parallel->GetOutput()->GetFieldData(), name),
-                    name);
+    expectSameValue(field(serial->GetOutput()->GetFieldData(), name),
+                    field(parallel->GetOutput()->GetFieldData(), name), name);
   if (gController->GetLocalProcessId() == 0)
     EXPECT_EQ(parallel->GetOutput()->GetNumberOfPoints(), serial->GetOutput()->GetNumberOfPoints());
   else

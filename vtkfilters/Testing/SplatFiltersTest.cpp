@@ -3,15 +3,14 @@
 
 #include <cmath>
 
+#include "FilterTestUtilities.h"
+#include "SyntheticFrame.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkSplatCrossSection.h"
 #include "vtkSplatFragments.h"
 #include "vtkSplatMetrics.h"
 #include "vtkSplatPhaseFront.h"
-
-#include "FilterTestUtilities.h"
-#include "SyntheticFrame.h"
 
 namespace {
 
@@ -119,8 +118,10 @@ TEST_P(PhaseFront, SolidSlabUnderLiquidSlabGivesTheInterface) {
   f->Update();
   vtkPolyData* front = f->GetOutput();
   ASSERT_GT(front->GetNumberOfPoints(), 10);
-  if (dimension == 2) EXPECT_GT(front->GetNumberOfLines(), 0);
-  else EXPECT_GT(front->GetNumberOfPolys(), 0);
+  if (dimension == 2)
+    EXPECT_GT(front->GetNumberOfLines(), 0);
+  else
+    EXPECT_GT(front->GetNumberOfPolys(), 0);
   vtkFieldData* fd = front->GetFieldData();
   EXPECT_NEAR(field(fd, "FrontHeightMean"), 6 * dx, 0.5 * dx);
   EXPECT_NEAR(field(fd, "FrontHeightMin"), 6 * dx, 0.5 * dx);

@@ -3,6 +3,7 @@
 // contract array and field-data entry, optionally with a layer of substrate particles.
 #include <string>
 
+#include "SyntheticParticles.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -13,8 +14,6 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTypeInt64Array.h"
-
-#include "SyntheticParticles.h"
 
 namespace splat::testing {
 
@@ -53,7 +52,8 @@ vtkSmartPointer<vtkPolyData> makeFrame(const metrics::FrameDroplets& s, bool sub
   id->SetName("Id");
   auto ejected = vtkSmartPointer<vtkIntArray>::New();  // the enthalpy phase model's array
   ejected->SetName("Ejected");
-  auto add = [&](const double* x, double m, double rho, double f, int ph, int k, long long ident, int ej = 0) {
+  auto add = [&](const double* x, double m, double rho, double f, int ph, int k, long long ident,
+                 int ej = 0) {
     pts->InsertNextPoint(x);
     const double v[3] = {0.0, 0.0, 0.0};
     vel->InsertNextTuple(v);
@@ -82,10 +82,11 @@ vtkSmartPointer<vtkPolyData> makeFrame(const metrics::FrameDroplets& s, bool sub
     const double dx = s.info.spacing;
     long long ident = static_cast<long long>(s.size());
     for (double x = lo[0] - 2 * dx; x <= hi[0] + 2 * dx; x += dx)
-      for (double y = (s.info.dimension == 2 ? 0.0 : lo[1] - 2 * dx); y <= (s.info.dimension == 2 ? 0.0 : hi[1] + 2 * dx);
-           y += dx) {
+      for (double y = (s.info.dimension == 2 ? 0.0 : lo[1] - 2 * dx);
+           y <= (s.info.dimension == 2 ? 0.0 : hi[1] + 2 * dx); y += dx) {
         const double p[3] = {x, y, -0.5 * dx};
-        if (keep(static_cast<std::size_t>(ident))) add(p, s.mass.empty() ? 1.0 : s.mass[0], kRho, 0.0, 0, 1, ident);
+        if (keep(static_cast<std::size_t>(ident)))
+          add(p, s.mass.empty() ? 1.0 : s.mass[0], kRho, 0.0, 0, 1, ident);
         ++ident;
       }
   }
@@ -94,8 +95,8 @@ vtkSmartPointer<vtkPolyData> makeFrame(const metrics::FrameDroplets& s, bool sub
   vtkNew<vtkCellArray> verts;
   for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) verts->InsertNextCell(1, &i);
   frame->SetVerts(verts);
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{vel, density, pressure, mass, temperature, energy, lf,
-                                                              phase, kind, id, ejected})
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{vel, density, pressure, mass, temperature,
+                                                              energy, lf, phase, kind, id, ejected})
     frame->GetPointData()->AddArray(a);
   vtkFieldData* fd = frame->GetFieldData();
   const metrics::FrameInfo& f = s.info;

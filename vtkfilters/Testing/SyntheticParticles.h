@@ -30,7 +30,8 @@ inline double particleMass(const metrics::FrameInfo& info) {
 /// rotated by angleDeg from x, `layers` high. Liquid unless `phase` says otherwise.
 inline void addEllipse(metrics::FrameDroplets& s, double a, double b, double angleDeg, int layers,
                        double cx = 0.0, double cy = 0.0, int phase = 2) {
-  const double dx = s.info.spacing, c = std::cos(angleDeg * kPi / 180.0), sn = std::sin(angleDeg * kPi / 180.0);
+  const double dx = s.info.spacing, c = std::cos(angleDeg * kPi / 180.0),
+               sn = std::sin(angleDeg * kPi / 180.0);
   const int n = static_cast<int>(std::ceil(std::max(a, b) / dx)) + 1;
   for (int k = 0; k < layers; ++k)
     for (int j = -n; j <= n; ++j)
@@ -49,7 +50,8 @@ inline void addBlock(metrics::FrameDroplets& s, const std::array<double, 3>& cor
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        s.add({corner[0] + i * dx, corner[1] + j * dx, corner[2] + k * dx}, particleMass(s.info), kRho, lf, phase);
+        s.add({corner[0] + i * dx, corner[1] + j * dx, corner[2] + k * dx}, particleMass(s.info), kRho, lf,
+              phase);
 }
 
 /// The part z >= 0 of a sphere of radius R centred at (0, 0, -z0), on the lattice of addEllipse.
@@ -60,7 +62,8 @@ inline void addSphericalCap(metrics::FrameDroplets& s, double R, double z0) {
     for (int j = -n; j <= n; ++j)
       for (int i = -n; i <= n; ++i) {
         const double x = i * dx, y = j * dx, z = (k + 0.5) * dx;
-        if (x * x + y * y + (z + z0) * (z + z0) <= R * R) s.add({x, y, z}, particleMass(s.info), kRho, 1.0, 2);
+        if (x * x + y * y + (z + z0) * (z + z0) <= R * R)
+          s.add({x, y, z}, particleMass(s.info), kRho, 1.0, 2);
       }
 }
 

@@ -6,9 +6,11 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <vector>
 #include <ostream>
+#include <vector>
 
+#include "metrics/MetricsTable.h"
+#include "metrics/SplatMetrics.h"
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -19,9 +21,6 @@
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 #include "vtkXMLPolyDataReader.h"
-
-#include "metrics/MetricsTable.h"
-#include "metrics/SplatMetrics.h"
 
 namespace splat {
 namespace {
@@ -39,9 +38,7 @@ struct ErrorCollector {
       if (call) self->text += (self->text.empty() ? "" : "; ") + std::string(static_cast<const char*>(call));
     });
   }
-  void watch(vtkAlgorithm* a) {
-    a->AddObserver(vtkCommand::ErrorEvent, callback);
-  }
+  void watch(vtkAlgorithm* a) { a->AddObserver(vtkCommand::ErrorEvent, callback); }
 };
 
 metrics::MetricsTable toTable(vtkTable* t) {
@@ -56,7 +53,8 @@ metrics::MetricsTable toTable(vtkTable* t) {
   return out;
 }
 
-void writeFile(const fs::path& path, const std::string& what, const std::function<void(std::ostream&)>& body) {
+void writeFile(const fs::path& path, const std::string& what,
+               const std::function<void(std::ostream&)>& body) {
   std::ofstream out(path);
   if (!out) throw MetricsOutputError("metrics: cannot write the " + what + " '" + path.string() + "'");
   body(out);
@@ -93,7 +91,8 @@ std::vector<SeriesEntry> readPvd(const fs::path& pvd) {
     out.push_back({t, path});
   }
   if (out.empty()) throw MetricsInputError("metrics: '" + pvd.string() + "' lists no DataSet");
-  std::stable_sort(out.begin(), out.end(), [](const SeriesEntry& a, const SeriesEntry& b) { return a.time < b.time; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const SeriesEntry& a, const SeriesEntry& b) { return a.time < b.time; });
   return out;
 }
 
@@ -112,8 +111,8 @@ std::vector<double> frameRow(const SeriesEntry& entry, std::vector<std::string>&
   filter->Update();
   vtkTable* table = filter->GetOutput();
   if (!errors.text.empty() || table->GetNumberOfRows() != 1)
-    throw MetricsInputError("metrics: frame '" + entry.file.string() + "': " +
-                            (errors.text.empty() ? "no metrics computed" : errors.text));
+    throw MetricsInputError("metrics: frame '" + entry.file.string() +
+                            "': " + (errors.text.empty() ? "no metrics computed" : errors.text));
   const metrics::MetricsTable one = toTable(table);
   if (names.empty()) names = one.names;
   std::vector<double> row = one.rows.front();
@@ -125,7 +124,8 @@ std::string show(const nlohmann::json& v) { return v.is_null() ? "n/a" : v.dump(
 
 }  // namespace
 
-int runMetricsCommand(const std::string& input, const std::string& csv, const std::string& json, std::ostream& log) {
+int runMetricsCommand(const std::string& input, const std::string& csv, const std::string& json,
+                      std::ostream& log) {
   const fs::path in(input);
   if (!fs::is_regular_file(in)) throw MetricsInputError("metrics: input file '" + input + "' does not exist");
   const std::string ext = in.extension().string();
@@ -134,9 +134,13 @@ int runMetricsCommand(const std::string& input, const std::string& csv, const st
   const fs::path jsonPath = json.empty() ? dir / "metrics_summary.json" : fs::path(json);
 
   std::vector<SeriesEntry> series;
-  if (ext == ".pvd") series = readPvd(in);
-  else if (ext == ".vtp") series.push_back({std::numeric_limits<double>::quiet_NaN(), in});
-  else throw MetricsInputError("metrics: input '" + input + "' has extension '" + ext + "' (allowed: .pvd, .vtp)");
+  if (ext == ".pvd")
+    series = readPvd(in);
+  else if (ext == ".vtp")
+    series.push_back({std::numeric_limits<double>::quiet_NaN(), in});
+  else
+    throw MetricsInputError("metrics: input '" + input + "' has extension '" + ext +
+                            "' (allowed: .pvd, .vtp)");
 
   metrics::MetricsTable t;
   for (const SeriesEntry& entry : series) {
@@ -157,7 +161,8 @@ int runMetricsCommand(const std::string& input, const std::string& csv, const st
       << "  table   " << csvPath.string() << "\n"
       << "  summary " << jsonPath.string() << "\n"
       << "  flattening ratio final " << show(summary["flattening_ratio_final"]) << ", max "
-      << show(summary["flattening_ratio_max"]) << "; aspect ratio final " << show(summary["aspect_ratio_final"]) << "\n"
+      << show(summary["flattening_ratio_max"]) << "; aspect ratio final "
+      << show(summary["aspect_ratio_final"]) << "\n"
       << "  splashed " << show(summary["splashed"]) << ", fragments " << show(summary["fragments"])
       << ", ejected mass fraction " << show(summary["ejected_mass_fraction"]) << "\n"
       << "  solidification time " << show(summary["solidification_time"]) << ", front height final "

@@ -10,13 +10,13 @@ namespace splat {
 
 /// Unreadable or non-conforming input (missing file, wrong extension, frame without a contract array).
 class MetricsInputError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
 /// The CSV or JSON file could not be written.
 class MetricsOutputError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
@@ -24,6 +24,7 @@ public:
 /// the summary to `json`. An empty `csv` means `metrics.csv` and an empty `json` means
 /// `metrics_summary.json`, both next to `input`. Prints a short report to `log`. Returns 0;
 /// throws MetricsInputError / MetricsOutputError with a message naming the file.
-int runMetricsCommand(const std::string& input, const std::string& csv, const std::string& json, std::ostream& log);
+int runMetricsCommand(const std::string& input, const std::string& csv, const std::string& json,
+                      std::ostream& log);
 
 }  // namespace splat

@@ -7,13 +7,9 @@
 
 namespace splat::metrics {
 
-SectionPlane sectionXX(const SubstrateFrame& frame, const Vec3& centroid) {
-  return {centroid, frame.t2()};
-}
+SectionPlane sectionXX(const SubstrateFrame& frame, const Vec3& centroid) { return {centroid, frame.t2()}; }
 
-SectionPlane sectionYY(const SubstrateFrame& frame, const Vec3& centroid) {
-  return {centroid, frame.t1()};
-}
+SectionPlane sectionYY(const SubstrateFrame& frame, const Vec3& centroid) { return {centroid, frame.t1()}; }
 
 SectionProfile computeSection(const FrameDroplets& set, const SectionPlane& plane, double halfWidth,
                               double binSize) {
@@ -38,8 +34,10 @@ SectionProfile computeSection(const FrameDroplets& set, const SectionPlane& plan
     const long bin = static_cast<long>(std::floor(along / binSize + 0.5));
     const double t = frame.height(p) + 0.5 * set.info.spacing;
     auto it = top.find(bin);
-    if (it == top.end()) top.emplace(bin, t);
-    else it->second = std::max(it->second, t);
+    if (it == top.end())
+      top.emplace(bin, t);
+    else
+      it->second = std::max(it->second, t);
   }
   for (const auto& [bin, t] : top) s.samples.push_back({static_cast<double>(bin) * binSize, t});
   return s;

@@ -25,10 +25,10 @@ struct ProfileSample {
 };
 
 struct SectionProfile {
-  Vec3 axis{1.0, 0.0, 0.0};              ///< in-plane direction of the profile, normal x substrate normal
-  Vec3 foot{0.0, 0.0, 0.0};              ///< the plane origin projected onto the substrate
-  std::vector<std::size_t> members;      ///< particles inside the slab
-  std::vector<ProfileSample> samples;    ///< one per occupied bin, ordered by position
+  Vec3 axis{1.0, 0.0, 0.0};            ///< in-plane direction of the profile, normal x substrate normal
+  Vec3 foot{0.0, 0.0, 0.0};            ///< the plane origin projected onto the substrate
+  std::vector<std::size_t> members;    ///< particles inside the slab
+  std::vector<ProfileSample> samples;  ///< one per occupied bin, ordered by position
 };
 
 /// Particles with |(x - origin) . n_plane| <= halfWidth; profile bins of `binSize` centred on the

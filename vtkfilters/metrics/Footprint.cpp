@@ -56,8 +56,9 @@ Footprint footprint2D(const FrameDroplets& set, const std::vector<std::size_t>& 
 Footprint footprint3D(const FrameDroplets& set, const std::vector<std::size_t>& members,
                       const SubstrateFrame& frame, double cell, bool closeGaps) {
   OccupancyGrid grid = OccupancyGrid::covering(set, members, frame, cell, /*padding=*/2);
-  for (std::size_t i : members) grid.deposit(frame.u(set.point(i)), frame.v(set.point(i)),
-                                             frame.height(set.point(i)) + 0.5 * set.info.spacing);
+  for (std::size_t i : members)
+    grid.deposit(frame.u(set.point(i)), frame.v(set.point(i)),
+                 frame.height(set.point(i)) + 0.5 * set.info.spacing);
   if (closeGaps) grid.closeAndFillHoles();
 
   // Second moments of the filled cells; each cell adds its own c^2/12 (a uniform square).

@@ -9,8 +9,8 @@
 namespace splat::metrics {
 
 struct FootprintOptions {
-  double cellSize = 0.0;   ///< grid cell edge, m (default: the particle spacing)
-  bool closeGaps = true;   ///< 3x3 morphological closing + hole filling of the occupancy grid
+  double cellSize = 0.0;  ///< grid cell edge, m (default: the particle spacing)
+  bool closeGaps = true;  ///< 3x3 morphological closing + hole filling of the occupancy grid
 };
 
 /// Footprint geometry. Lengths in metres; in 2D the "area" is the footprint length (per unit depth).

@@ -42,11 +42,17 @@ FragmentResult analyzeFragments(const FrameDroplets& set, const std::vector<int>
   // Main splat: most massive cluster touching the substrate, else the most massive one.
   double best = -1.0;
   for (const auto& c : r.clusters)
-    if (c.touchesSubstrate && c.mass > best) { best = c.mass; r.mainLabel = c.label; }
+    if (c.touchesSubstrate && c.mass > best) {
+      best = c.mass;
+      r.mainLabel = c.label;
+    }
   r.mainTouchesSubstrate = r.mainLabel >= 0;
   if (!r.mainTouchesSubstrate)
     for (const auto& c : r.clusters)
-      if (c.particles > 0 && c.mass > best) { best = c.mass; r.mainLabel = c.label; }
+      if (c.particles > 0 && c.mass > best) {
+        best = c.mass;
+        r.mainLabel = c.label;
+      }
 
   double ejectedMass = 0.0, debrisMass = 0.0, d3 = 0.0, d2 = 0.0;
   for (auto& c : r.clusters) {

@@ -9,13 +9,13 @@ namespace splat::metrics {
 
 /// Frame-level values from the frame's field data (docs/output-format.md).
 struct FrameInfo {
-  int dimension = 3;                 ///< 2 (x-z plane) or 3
-  double time = 0.0;                 ///< s
+  int dimension = 3;  ///< 2 (x-z plane) or 3
+  double time = 0.0;  ///< s
   long step = 0;
-  double spacing = 0.0;              ///< initial particle spacing dx, m
-  double smoothingLength = 0.0;      ///< h, m
-  double dropletDiameter = 0.0;      ///< d, m
-  double impactAngleDeg = 90.0;      ///< impact angle theta from the substrate normal, degrees (ImpactAngle)
+  double spacing = 0.0;          ///< initial particle spacing dx, m
+  double smoothingLength = 0.0;  ///< h, m
+  double dropletDiameter = 0.0;  ///< d, m
+  double impactAngleDeg = 90.0;  ///< impact angle theta from the substrate normal, degrees (ImpactAngle)
   std::array<double, 3> substrateOrigin{0.0, 0.0, 0.0};
   std::array<double, 3> substrateNormal{0.0, 0.0, 1.0};
 };

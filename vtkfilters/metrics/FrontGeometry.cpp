@@ -23,7 +23,8 @@ FrontGrid frontGridFor(const std::array<double, 6>& bounds, double cell, int dim
   return g;
 }
 
-std::vector<double> shepardNormalize(const std::vector<double>& weightedSum, const std::vector<double>& shepardSum) {
+std::vector<double> shepardNormalize(const std::vector<double>& weightedSum,
+                                     const std::vector<double>& shepardSum) {
   if (weightedSum.size() != shepardSum.size())
     throw std::invalid_argument("phase front: interpolated arrays differ in length");
   std::vector<double> out(weightedSum.size(), 0.0);

@@ -20,7 +20,8 @@ struct FrontGrid {
 FrontGrid frontGridFor(const std::array<double, 6>& bounds, double cell, int dimension);
 
 /// Normalised interpolation f = sum(V W f) / sum(V W) where the Shepard sum is positive, else 0.
-std::vector<double> shepardNormalize(const std::vector<double>& weightedSum, const std::vector<double>& shepardSum);
+std::vector<double> shepardNormalize(const std::vector<double>& weightedSum,
+                                     const std::vector<double>& shepardSum);
 
 struct HeightStats {
   double min = 0.0, mean = 0.0, max = 0.0;  ///< NaN when there are no heights

@@ -2,16 +2,15 @@
 // Metrics against time as plain columns, the CSV form and the run summary (docs/metrics.md,
 // "Over time" and "Summary"). VTK-free: `splatsph metrics` and the tests share it.
 #include <iosfwd>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace splat::metrics {
 
 struct MetricsTable {
-  std::vector<std::string> names;          ///< column names (metricsColumnNames() order)
-  std::vector<std::vector<double>> rows;   ///< one row per frame, values in `names` order
+  std::vector<std::string> names;         ///< column names (metricsColumnNames() order)
+  std::vector<std::vector<double>> rows;  ///< one row per frame, values in `names` order
 
   /// Index of a column; throws std::out_of_range naming the column.
   std::size_t column(const std::string& name) const;

@@ -56,7 +56,10 @@ std::vector<char> OccupancyGrid::erode(const std::vector<char>& in) const {
       bool all = true;
       for (std::size_t jj = j - 1; jj <= j + 1 && all; ++jj)
         for (std::size_t ii = i - 1; ii <= i + 1; ++ii)
-          if (!in[jj * nx_ + ii]) { all = false; break; }
+          if (!in[jj * nx_ + ii]) {
+            all = false;
+            break;
+          }
       out[j * nx_ + i] = all ? 1 : 0;
     }
   return out;
@@ -69,10 +72,19 @@ void OccupancyGrid::closeAndFillHoles() {
   std::vector<char> outside(closed.size(), 0);
   std::vector<std::size_t> stack;
   auto push = [&](std::size_t k) {
-    if (!closed[k] && !outside[k]) { outside[k] = 1; stack.push_back(k); }
+    if (!closed[k] && !outside[k]) {
+      outside[k] = 1;
+      stack.push_back(k);
+    }
   };
-  for (std::size_t i = 0; i < nx_; ++i) { push(i); push((ny_ - 1) * nx_ + i); }
-  for (std::size_t j = 0; j < ny_; ++j) { push(j * nx_); push(j * nx_ + nx_ - 1); }
+  for (std::size_t i = 0; i < nx_; ++i) {
+    push(i);
+    push((ny_ - 1) * nx_ + i);
+  }
+  for (std::size_t j = 0; j < ny_; ++j) {
+    push(j * nx_);
+    push(j * nx_ + nx_ - 1);
+  }
   while (!stack.empty()) {
     const std::size_t k = stack.back();
     stack.pop_back();

@@ -10,7 +10,7 @@
 namespace splat::metrics {
 
 class OccupancyGrid {
-public:
+ public:
   /// A grid whose cell centres fall on the projected particles' lattice, with `padding` empty
   /// rings of cells around the bounding box (needed by closing).
   static OccupancyGrid covering(const FrameDroplets& set, const std::vector<std::size_t>& members,
@@ -29,16 +29,16 @@ public:
   double centreU(std::size_t i) const { return u0_ + (static_cast<double>(i) + 0.5) * cell_; }
   double centreV(std::size_t j) const { return v0_ + (static_cast<double>(j) + 0.5) * cell_; }
 
-private:
+ private:
   std::vector<char> dilate(const std::vector<char>& in) const;
   std::vector<char> erode(const std::vector<char>& in) const;
 
-  double u0_ = 0.0, v0_ = 0.0;  ///< lower corner of the grid
-  double cell_ = 1.0;           ///< cell edge
-  std::size_t nx_ = 0, ny_ = 0; ///< cells along t1 and t2
-  std::vector<char> filled_;    ///< footprint membership
-  std::vector<int> count_;      ///< particles per cell
-  std::vector<double> top_;     ///< highest particle top per cell
+  double u0_ = 0.0, v0_ = 0.0;   ///< lower corner of the grid
+  double cell_ = 1.0;            ///< cell edge
+  std::size_t nx_ = 0, ny_ = 0;  ///< cells along t1 and t2
+  std::vector<char> filled_;     ///< footprint membership
+  std::vector<int> count_;       ///< particles per cell
+  std::vector<double> top_;      ///< highest particle top per cell
 };
 
 }  // namespace splat::metrics

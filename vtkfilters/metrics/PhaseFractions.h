@@ -7,7 +7,7 @@
 namespace splat::metrics {
 
 struct PhaseFractions {
-  double solid = 0.0, mushy = 0.0, liquid = 0.0;  ///< mass fractions, sum to 1 when mass > 0
+  double solid = 0.0, mushy = 0.0, liquid = 0.0;                ///< mass fractions, sum to 1 when mass > 0
   std::size_t solidCount = 0, mushyCount = 0, liquidCount = 0;  ///< particle counts
 };
 

@@ -8,15 +8,15 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels,
-                          const HeightStats& front, const MetricsOptions& options) {
+MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels, const HeightStats& front,
+                          const MetricsOptions& options) {
   MetricsRow row;
   row.time = set.info.time;
   row.step = set.info.step;
   row.fragments = analyzeFragments(set, labels, options.fragments);
   row.footprint = computeFootprint(set, row.fragments.mainMembers, options.footprint);
-  row.flatteningRatio = set.info.dropletDiameter > 0.0
-                            ? row.footprint.effectiveDiameter / set.info.dropletDiameter : kNaN;
+  row.flatteningRatio =
+      set.info.dropletDiameter > 0.0 ? row.footprint.effectiveDiameter / set.info.dropletDiameter : kNaN;
   double m = 0.0;
   std::array<double, 3> c{0.0, 0.0, 0.0};
   for (std::size_t i : row.fragments.mainMembers) {

@@ -23,19 +23,19 @@ struct MetricsRow {
   double time = 0.0;
   long step = 0;
   Footprint footprint;
-  double flatteningRatio = 0.0;  ///< xi = D/d (Eq. 19)
+  double flatteningRatio = 0.0;                   ///< xi = D/d (Eq. 19)
   std::array<double, 3> centroid{0.0, 0.0, 0.0};  ///< mass centroid of the main splat
   PhaseFractions phases;
-  HeightStats front;             ///< liquid-fraction 0.5 front height above the substrate
-  double spreadingSpeed = 0.0;   ///< dD/dt from the previous row (NaN for the first)
+  HeightStats front;            ///< liquid-fraction 0.5 front height above the substrate
+  double spreadingSpeed = 0.0;  ///< dD/dt from the previous row (NaN for the first)
   FragmentResult fragments;
-  std::size_t deposit = 0;          ///< particles in clusters that touch the substrate (the deposit)
-  std::size_t depositUnsolid = 0;   ///< ... of them mushy or liquid
+  std::size_t deposit = 0;         ///< particles in clusters that touch the substrate (the deposit)
+  std::size_t depositUnsolid = 0;  ///< ... of them mushy or liquid
 };
 
 /// Metrics of `set` given its cluster labels; `front` comes from the phase-front filter.
-MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels,
-                          const HeightStats& front, const MetricsOptions& options);
+MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels, const HeightStats& front,
+                          const MetricsOptions& options);
 
 /// Fills spreadingSpeed of `row` from the previous row (backward difference).
 void setSpreadingSpeed(MetricsRow& row, const MetricsRow* previous);

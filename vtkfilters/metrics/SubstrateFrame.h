@@ -14,7 +14,7 @@ Vec3 cross(const Vec3& a, const Vec3& b);
 Vec3 normalized(const Vec3& a);  ///< throws std::invalid_argument for a zero vector
 
 class SubstrateFrame {
-public:
+ public:
   explicit SubstrateFrame(const FrameInfo& info);
 
   double height(const double* p) const;  ///< signed distance above the substrate plane
@@ -28,7 +28,7 @@ public:
   const Vec3& t2() const { return t2_; }
   const Vec3& normal() const { return n_; }
 
-private:
+ private:
   Vec3 origin_;  ///< a point of the substrate plane
   Vec3 t1_;      ///< tangential impact direction
   Vec3 t2_;      ///< perpendicular in-plane direction

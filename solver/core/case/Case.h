@@ -32,7 +32,7 @@ struct DropletSpec {
   double speed = 80.0;                      ///< V, m/s
   double impact_angle = 0.0;                ///< theta from the substrate normal, rad
   double temperature = 3000.0;              ///< K
-  double gap = 0.0;                         ///< distance of the lowest point above the substrate, m (0: kernel support)
+  double gap = 0.0;  ///< distance of the lowest point above the substrate, m (0: kernel support)
   Lattice lattice = Lattice::Square;
 };
 
@@ -54,88 +54,89 @@ struct WallBox {
 
 struct SubstrateSpec {
   bool enabled = true;
-  double length = 0.0;        ///< extent along x, m (0: 6 d)
-  double width = 0.0;         ///< extent along y in 3D, m (0: 6 d)
-  double temperature = 500.0; ///< K
+  double length = 0.0;         ///< extent along x, m (0: 6 d)
+  double width = 0.0;          ///< extent along y in 3D, m (0: 6 d)
+  double temperature = 500.0;  ///< K
   WallCondition condition = WallCondition::NoSlip;
   SubstrateThermal thermal = SubstrateThermal::Isothermal;
   // conducting substrate
   double density = 5890.0;
   double specific_heat = 580.0;
   double conductivity = 2.0;
-  double thickness = 0.0;          ///< m (0: the kernel support)
-  double contact_resistance = 0.0; ///< R_c, m^2 K / W
-  double adhesion = 0.0;           ///< fluid-substrate surface-tension strength relative to fluid-fluid (wetting)
+  double thickness = 0.0;           ///< m (0: the kernel support)
+  double contact_resistance = 0.0;  ///< R_c, m^2 K / W
+  double adhesion = 0.0;  ///< fluid-substrate surface-tension strength relative to fluid-fluid (wetting)
 };
 
 struct NumericsSpec {
-  double spacing = 1.5e-6;         ///< dx, m
-  double smoothing_ratio = 1.0;    ///< h/dx (the study: 1.0)
+  double spacing = 1.5e-6;       ///< dx, m
+  double smoothing_ratio = 1.0;  ///< h/dx (the study: 1.0)
   KernelType kernel = KernelType::CubicSpline;
   DensityModel density = DensityModel::Summation;
-  double density_diffusion = 0.0;  ///< delta of delta-SPH (0: off; 0.1 typical)
-  double cavitation_pressure = 0.0;///< Pa; tension limit p >= -p_cav (continuity: density floor); 0: off
-  double sound_speed = 0.0;        ///< c0, m/s (0: 10 x the scene's maximum speed)
+  double density_diffusion = 0.0;    ///< delta of delta-SPH (0: off; 0.1 typical)
+  double cavitation_pressure = 0.0;  ///< Pa; tension limit p >= -p_cav (continuity: density floor); 0: off
+  double sound_speed = 0.0;          ///< c0, m/s (0: 10 x the scene's maximum speed)
   double eos_gamma = 7.0;
-  double background_pressure = 0.0;///< Pa
+  double background_pressure = 0.0;  ///< Pa
   ViscosityModel viscosity = ViscosityModel::NewtonianStress;
   PressureTerm pressure_term = PressureTerm::Symmetric;
   double artificial_viscosity_alpha = 0.0;
   double artificial_viscosity_beta = 0.0;
   double artificial_stress = 0.0;  ///< epsilon of Monaghan (2000); 0: off, 0.2 typical
   int reorder_interval = 50;       ///< steps between spatial re-sorts of particles
-  int cells_per_support = 1;       ///< neighbour-search cells per kernel support (speed only: results do not depend on it)
+  int cells_per_support =
+      1;  ///< neighbour-search cells per kernel support (speed only: results do not depend on it)
 };
 
 struct TimeSpec {
-  double end = 10e-6;               ///< s
-  double output_interval = 1e-6;    ///< s
+  double end = 10e-6;             ///< s
+  double output_interval = 1e-6;  ///< s
   TimeStepMode mode = TimeStepMode::Adaptive;
-  double dt = 1e-9;                 ///< fixed dt, s (the study: 1 ns)
-  double cfl = 0.25;                ///< dt <= cfl h/(c0 + |v|max)
-  double viscous_coefficient = 0.125;  ///< dt <= C h^2/nu
-  double force_coefficient = 0.25;     ///< dt <= C sqrt(h/|a|max)
-  double capillary_coefficient = 0.25; ///< dt <= C sqrt(rho h^3/(2 pi sigma))
-  double thermal_coefficient = 0.1;    ///< dt <= C rho c h^2/k
-  double max_dt = 0.0;                 ///< upper bound, s (0: none)
-  long max_steps = 0;                  ///< stop after this many steps (0: none)
+  double dt = 1e-9;                     ///< fixed dt, s (the study: 1 ns)
+  double cfl = 0.25;                    ///< dt <= cfl h/(c0 + |v|max)
+  double viscous_coefficient = 0.125;   ///< dt <= C h^2/nu
+  double force_coefficient = 0.25;      ///< dt <= C sqrt(h/|a|max)
+  double capillary_coefficient = 0.25;  ///< dt <= C sqrt(rho h^3/(2 pi sigma))
+  double thermal_coefficient = 0.1;     ///< dt <= C rho c h^2/k
+  double max_dt = 0.0;                  ///< upper bound, s (0: none)
+  long max_steps = 0;                   ///< stop after this many steps (0: none)
 };
 
 struct PhysicsSpec {
-  Vec3 gravity{0, 0, 0};   ///< m/s^2, frame axes (z up)
+  Vec3 gravity{0, 0, 0};  ///< m/s^2, frame axes (z up)
   HeatModel heat = HeatModel::Conduction;
   double artificial_heat_alpha = 1.0;  ///< alpha_Pi of Eq. 7
   double artificial_heat_beta = 1.0;   ///< beta_Pi of Eq. 7
   bool viscous_heating = true;
   PhaseModelType phase = PhaseModelType::Enthalpy;
-  bool solid_is_wall = true;           ///< solid particles stop and act as wall
-  double mushy_viscosity_factor = 1.0; ///< mu multiplier at f = 0 in the mushy ramp (1: off)
+  bool solid_is_wall = true;            ///< solid particles stop and act as wall
+  double mushy_viscosity_factor = 1.0;  ///< mu multiplier at f = 0 in the mushy ramp (1: off)
   SurfaceTensionModel surface_tension = SurfaceTensionModel::None;
   LjEpsilonSource lj_epsilon_source = LjEpsilonSource::Calibrated;
-  double lj_epsilon = 0.0;             ///< J, when lj_epsilon_source = direct
-  double lj_sigma_ratio = 1.0;         ///< sigma_r / dx (Eq. 4: 1.0)
-  double lj_cutoff_ratio = 2.0;        ///< cut-off radius / h
-  std::string calibration_file;        ///< epsilon <-> sigma relation from `splatsph calibrate`
-  bool stop_when_solid = true;         ///< end the run once no particle is liquid or mushy
-  bool freeze_quiescent = true;        ///< freeze the quiescent splat, then step at the thermal limit
-  double quiescent_speed_ratio = 0.02; ///< quiescent: rms droplet speed < ratio x droplet.speed ...
-  double quiescent_duration = 2e-6;    ///< ... for this long, s
-  bool freeze_ejecta = true;           ///< freeze droplet particles that leave the box over the substrate
-  double ejecta_height_ratio = 2.0;    ///< that box's height / droplet diameter
+  double lj_epsilon = 0.0;              ///< J, when lj_epsilon_source = direct
+  double lj_sigma_ratio = 1.0;          ///< sigma_r / dx (Eq. 4: 1.0)
+  double lj_cutoff_ratio = 2.0;         ///< cut-off radius / h
+  std::string calibration_file;         ///< epsilon <-> sigma relation from `splatsph calibrate`
+  bool stop_when_solid = true;          ///< end the run once no particle is liquid or mushy
+  bool freeze_quiescent = true;         ///< freeze the quiescent splat, then step at the thermal limit
+  double quiescent_speed_ratio = 0.02;  ///< quiescent: rms droplet speed < ratio x droplet.speed ...
+  double quiescent_duration = 2e-6;     ///< ... for this long, s
+  bool freeze_ejecta = true;            ///< freeze droplet particles that leave the box over the substrate
+  double ejecta_height_ratio = 2.0;     ///< that box's height / droplet diameter
 };
 
 struct OutputSpec {
-  std::string directory;  ///< relative to the working directory (default: out/<name>)
-  bool write_wall = true; ///< write substrate/wall particles (Kind = 1)
+  std::string directory;   ///< relative to the working directory (default: out/<name>)
+  bool write_wall = true;  ///< write substrate/wall particles (Kind = 1)
 };
 
 struct Case {
   int format_version = 1;
   std::string name = "case";
-  std::string source_file;   ///< where it was read from (for messages), not a key
+  std::string source_file;  ///< where it was read from (for messages), not a key
   int dimension = 2;
   Material material;
-  std::string material_file; ///< the material file it came from, if any
+  std::string material_file;  ///< the material file it came from, if any
   DropletSpec droplet;
   std::vector<FluidBox> fluid_boxes;
   std::vector<WallBox> wall_boxes;

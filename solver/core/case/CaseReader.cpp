@@ -21,16 +21,21 @@ namespace {
 
 const char* typeName(KeyType t) {
   switch (t) {
-    case KeyType::Number: return "a number";
-    case KeyType::Integer: return "an integer";
-    case KeyType::Bool: return "true or false";
-    case KeyType::String: return "a string";
-    case KeyType::Enum: return "one of the names listed";
-    case KeyType::Vec3: return "an array of 3 numbers [x, y, z]";
+    case KeyType::Number:
+      return "a number";
+    case KeyType::Integer:
+      return "an integer";
+    case KeyType::Bool:
+      return "true or false";
+    case KeyType::String:
+      return "a string";
+    case KeyType::Enum:
+      return "one of the names listed";
+    case KeyType::Vec3:
+      return "an array of 3 numbers [x, y, z]";
   }
   return "?";
 }
-
 
 template <class T>
 std::string allowedText(const KeySpec<T>& k) {
@@ -43,9 +48,12 @@ std::string allowedText(const KeySpec<T>& k) {
   o << typeName(k.type);
   if (k.type == KeyType::Number || k.type == KeyType::Integer) {
     const bool lo = std::isfinite(k.min), hi = std::isfinite(k.max);
-    if (lo && hi) o << " in " << (k.min_exclusive ? "(" : "[") << k.min << ", " << k.max << "]";
-    else if (lo) o << (k.min_exclusive ? " > " : " >= ") << k.min;
-    else if (hi) o << " <= " << k.max;
+    if (lo && hi)
+      o << " in " << (k.min_exclusive ? "(" : "[") << k.min << ", " << k.max << "]";
+    else if (lo)
+      o << (k.min_exclusive ? " > " : " >= ") << k.min;
+    else if (hi)
+      o << " <= " << k.max;
     if (!k.unit.empty() && k.unit != "deg") o << " " << k.unit;
     if (k.unit == "deg") o << " degrees";
   }
@@ -82,9 +90,12 @@ class Reader {
     switch (k.type) {
       case KeyType::Number: {
         double x;
-        if (auto d = n.as_floating_point()) x = d->get();
-        else if (auto i = n.as_integer()) x = static_cast<double>(i->get());
-        else fail(n, fullpath, "expected " + allowed);
+        if (auto d = n.as_floating_point())
+          x = d->get();
+        else if (auto i = n.as_integer())
+          x = static_cast<double>(i->get());
+        else
+          fail(n, fullpath, "expected " + allowed);
         check(k, x, n, fullpath, allowed);
         v = x * k.scale;
         break;
@@ -123,9 +134,12 @@ class Reader {
         Vec3 x{};
         for (std::size_t i = 0; i < 3; ++i) {
           const toml::node& e = *a->get(i);
-          if (auto d = e.as_floating_point()) x[i] = d->get();
-          else if (auto in = e.as_integer()) x[i] = static_cast<double>(in->get());
-          else fail(n, fullpath, "expected " + allowed);
+          if (auto d = e.as_floating_point())
+            x[i] = d->get();
+          else if (auto in = e.as_integer())
+            x[i] = static_cast<double>(in->get());
+          else
+            fail(n, fullpath, "expected " + allowed);
           if (!std::isfinite(x[i])) fail(n, fullpath, "components must be finite");
         }
         v = x;
@@ -151,10 +165,10 @@ class Reader {
   /// Walks a table against a schema; prefix is the dotted path of the table.
   template <class T>
   void readTable(const toml::table& tbl, const Schema<T>& schema, const std::string& prefix, T& target,
-                 std::map<std::string, int>& lines,
-                 const std::set<std::string>& table_arrays = {}) {
+                 std::map<std::string, int>& lines, const std::set<std::string>& table_arrays = {}) {
     for (auto&& [key, node] : tbl) {
-      const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+      const std::string path =
+          prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
       if (table_arrays.count(path)) continue;
       if (const auto* k = schema.find(path)) {
         apply(*k, node, path, target, lines);
@@ -163,8 +177,9 @@ class Reader {
       } else {
         const Origin o = overridden_.count(path) ? Origin{"command line --set " + path, 0}
                                                  : Origin{file_, static_cast<int>(key.source().begin.line)};
-        throw CaseError(o.file, o.line, path, "unknown key" + suggestion(schema, path) +
-                                                  " (every key is listed in docs/case-format.md)");
+        throw CaseError(
+            o.file, o.line, path,
+            "unknown key" + suggestion(schema, path) + " (every key is listed in docs/case-format.md)");
       }
     }
   }
@@ -264,7 +279,8 @@ Case readFromTable(toml::table root, const std::string& file, const std::string&
   if (const toml::node* m = root.at_path("material.file").node()) {
     if (!m->is_string()) r.fail(*m, "material.file", "expected a string path");
     const fs::path mpath = fs::path(base_dir) / m->as_string()->get();
-    if (!fs::exists(mpath)) r.fail(*m, "material.file", "material file '" + mpath.string() + "' does not exist");
+    if (!fs::exists(mpath))
+      r.fail(*m, "material.file", "material file '" + mpath.string() + "' does not exist");
     toml::table mt;
     try {
       mt = toml::parse_file(mpath.string());
@@ -280,9 +296,11 @@ Case readFromTable(toml::table root, const std::string& file, const std::string&
   r.readTable(root, caseSchema(), "", c, lines, {"fluid_box", "wall_box"});
   readArrayOfTables(r, root, "fluid_box", fluidBoxSchema(), c.fluid_boxes, lines);
   readArrayOfTables(r, root, "wall_box", wallBoxSchema(), c.wall_boxes, lines);
-  if (!c.material_file.empty()) c.material_file = (fs::path(base_dir) / c.material_file).lexically_normal().string();
+  if (!c.material_file.empty())
+    c.material_file = (fs::path(base_dir) / c.material_file).lexically_normal().string();
   if (!c.physics.calibration_file.empty())
-    c.physics.calibration_file = (fs::path(base_dir) / c.physics.calibration_file).lexically_normal().string();
+    c.physics.calibration_file =
+        (fs::path(base_dir) / c.physics.calibration_file).lexically_normal().string();
   if (c.output.directory.empty()) c.output.directory = "out/" + c.name;
 
   validateCase(c, [&](const std::string& key) {
@@ -299,11 +317,19 @@ std::string valueText(const KeySpec<T>& k, const T& t) {
   o.precision(12);
   const KeyValue v = k.get(t);
   switch (k.type) {
-    case KeyType::Number: o << std::get<double>(v) / k.scale; break;
-    case KeyType::Integer: o << std::get<long>(v); break;
-    case KeyType::Bool: o << (std::get<bool>(v) ? "true" : "false"); break;
+    case KeyType::Number:
+      o << std::get<double>(v) / k.scale;
+      break;
+    case KeyType::Integer:
+      o << std::get<long>(v);
+      break;
+    case KeyType::Bool:
+      o << (std::get<bool>(v) ? "true" : "false");
+      break;
     case KeyType::String:
-    case KeyType::Enum: o << toml::value<std::string>(std::get<std::string>(v)); break;
+    case KeyType::Enum:
+      o << toml::value<std::string>(std::get<std::string>(v));
+      break;
     case KeyType::Vec3: {
       const auto& a = std::get<Vec3>(v);
       o << "[" << a[0] << ", " << a[1] << ", " << a[2] << "]";
@@ -354,19 +380,21 @@ Case readCase(const std::string& path, const std::vector<KeyOverride>& overrides
   try {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    throw CaseError(path, static_cast<int>(e.source().begin.line), "", "TOML syntax: " + std::string(e.description()));
+    throw CaseError(path, static_cast<int>(e.source().begin.line), "",
+                    "TOML syntax: " + std::string(e.description()));
   }
   const std::string base = fs::path(path).parent_path().string();
   return readFromTable(std::move(root), path, base.empty() ? "." : base, overrides);
 }
 
-Case readCaseString(const std::string& text, const std::string& name, const std::vector<KeyOverride>& overrides,
-                    const std::string& base_dir) {
+Case readCaseString(const std::string& text, const std::string& name,
+                    const std::vector<KeyOverride>& overrides, const std::string& base_dir) {
   toml::table root;
   try {
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    throw CaseError(name, static_cast<int>(e.source().begin.line), "", "TOML syntax: " + std::string(e.description()));
+    throw CaseError(name, static_cast<int>(e.source().begin.line), "",
+                    "TOML syntax: " + std::string(e.description()));
   }
   return readFromTable(std::move(root), name, base_dir, overrides);
 }
@@ -374,7 +402,8 @@ Case readCaseString(const std::string& text, const std::string& name, const std:
 std::string resolvedCaseToml(const Case& c) {
   std::ostringstream o;
   o << "# Resolved case written by splatsph: every key with the value used";
-  if (!c.material_file.empty()) o << "\n# material read from " << c.material_file << " (written inline below)";
+  if (!c.material_file.empty())
+    o << "\n# material read from " << c.material_file << " (written inline below)";
   o << "\n";
   // top-level keys first
   for (const auto& k : caseSchema().keys())

@@ -11,7 +11,8 @@ namespace splat {
 /// One `--set key.path=value` override from the command line.
 struct KeyOverride {
   std::string path;
-  std::string value;  ///< TOML value text ("0.5", "\"wendland_c2\"", "[0,0,-9.81]"); bare words become strings
+  std::string
+      value;  ///< TOML value text ("0.5", "\"wendland_c2\"", "[0,0,-9.81]"); bare words become strings
 };
 
 /// Parses "key.path=value" (throws CaseError naming the argument when it has no '=').

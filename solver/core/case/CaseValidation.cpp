@@ -33,8 +33,7 @@ void validateCase(const Case& c, const KeyLocator& where) {
       if (c.dimension == 2 && a == 1) continue;
       if (!(b.max[a] > b.min[a])) fail("wall_box", "each wall_box needs max > min on every axis");
     }
-  if (c.time.output_interval > c.time.end)
-    fail("time.output_interval", "must not exceed time.end");
+  if (c.time.output_interval > c.time.end) fail("time.output_interval", "must not exceed time.end");
   if (c.numerics.density_diffusion > 0 && c.numerics.density == DensityModel::Summation)
     fail("numerics.density_diffusion", "delta-SPH diffusion needs numerics.density = \"continuity\"");
   if (c.physics.phase == PhaseModelType::Enthalpy && c.material.melting_temperature <= 0)

@@ -18,9 +18,9 @@ ImpactNumbers impactNumbers(const Case& c) {
   const double cos_c = std::pow(58.0, 0.8) * std::pow(sigma, 0.4) * std::pow(mu, 0.2) * std::pow(rho, -0.6) *
                        std::pow(d, -0.6) / V;
   n.critical_angle = cos_c >= 1.0 ? 0.0 : std::acos(cos_c);
-  n.stefan = m.latent_heat > 0 ? m.specific_heat_solid * (m.melting_temperature - c.substrate.temperature) /
-                                     m.latent_heat
-                               : 0.0;
+  n.stefan = m.latent_heat > 0
+                 ? m.specific_heat_solid * (m.melting_temperature - c.substrate.temperature) / m.latent_heat
+                 : 0.0;
   n.prandtl = mu * m.specific_heat_liquid / m.conductivity_liquid;
   n.madejski_jones_flattening = 1.2941 * std::pow(n.reynolds, 0.125);
   return n;

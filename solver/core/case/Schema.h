@@ -19,10 +19,10 @@ enum class KeyType { Number, Integer, Bool, String, Enum, Vec3 };
 
 template <class T>
 struct KeySpec {
-  std::string path;                  ///< dotted key, e.g. "droplet.diameter"
+  std::string path;  ///< dotted key, e.g. "droplet.diameter"
   KeyType type = KeyType::Number;
-  std::string unit;                  ///< SI unit shown in the docs ("m", "K", "deg", "")
-  std::string doc;                   ///< one line for docs/case-format.md
+  std::string unit;  ///< SI unit shown in the docs ("m", "K", "deg", "")
+  std::string doc;   ///< one line for docs/case-format.md
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;        ///< value must be > min (not >=)
@@ -47,11 +47,16 @@ class Schema {
   }
 
   /// A real number in [min, max] (or (min, max] with min_exclusive).
-  KeySpec<T>& number(std::string path, std::function<double&(T&)> ref, std::string unit,
-                     std::string doc, double min = -inf(), double max = inf(), bool exclusive = false) {
+  KeySpec<T>& number(std::string path, std::function<double&(T&)> ref, std::string unit, std::string doc,
+                     double min = -inf(), double max = inf(), bool exclusive = false) {
     KeySpec<T> k;
-    k.path = std::move(path); k.type = KeyType::Number; k.unit = std::move(unit); k.doc = std::move(doc);
-    k.min = min; k.max = max; k.min_exclusive = exclusive;
+    k.path = std::move(path);
+    k.type = KeyType::Number;
+    k.unit = std::move(unit);
+    k.doc = std::move(doc);
+    k.min = min;
+    k.max = max;
+    k.min_exclusive = exclusive;
     k.get = [ref](const T& t) { return KeyValue(ref(const_cast<T&>(t))); };
     k.set = [ref](T& t, const KeyValue& v) { ref(t) = std::get<double>(v); };
     keys_.push_back(std::move(k));
@@ -68,7 +73,11 @@ class Schema {
   KeySpec<T>& integer(std::string path, std::function<I&(T&)> ref, std::string doc, double min = -inf(),
                       double max = inf()) {
     KeySpec<T> k;
-    k.path = std::move(path); k.type = KeyType::Integer; k.doc = std::move(doc); k.min = min; k.max = max;
+    k.path = std::move(path);
+    k.type = KeyType::Integer;
+    k.doc = std::move(doc);
+    k.min = min;
+    k.max = max;
     k.get = [ref](const T& t) { return KeyValue(static_cast<long>(ref(const_cast<T&>(t)))); };
     k.set = [ref](T& t, const KeyValue& v) { ref(t) = static_cast<I>(std::get<long>(v)); };
     keys_.push_back(std::move(k));
@@ -76,7 +85,9 @@ class Schema {
   }
   KeySpec<T>& boolean(std::string path, std::function<bool&(T&)> ref, std::string doc) {
     KeySpec<T> k;
-    k.path = std::move(path); k.type = KeyType::Bool; k.doc = std::move(doc);
+    k.path = std::move(path);
+    k.type = KeyType::Bool;
+    k.doc = std::move(doc);
     k.get = [ref](const T& t) { return KeyValue(ref(const_cast<T&>(t))); };
     k.set = [ref](T& t, const KeyValue& v) { ref(t) = std::get<bool>(v); };
     keys_.push_back(std::move(k));
@@ -84,7 +95,9 @@ class Schema {
   }
   KeySpec<T>& string(std::string path, std::function<std::string&(T&)> ref, std::string doc) {
     KeySpec<T> k;
-    k.path = std::move(path); k.type = KeyType::String; k.doc = std::move(doc);
+    k.path = std::move(path);
+    k.type = KeyType::String;
+    k.doc = std::move(doc);
     k.get = [ref](const T& t) { return KeyValue(ref(const_cast<T&>(t))); };
     k.set = [ref](T& t, const KeyValue& v) { ref(t) = std::get<std::string>(v); };
     keys_.push_back(std::move(k));
@@ -95,7 +108,10 @@ class Schema {
   KeySpec<T>& enumeration(std::string path, std::function<E&(T&)> ref, std::vector<std::string> names,
                           std::string doc) {
     KeySpec<T> k;
-    k.path = std::move(path); k.type = KeyType::Enum; k.doc = std::move(doc); k.choices = names;
+    k.path = std::move(path);
+    k.type = KeyType::Enum;
+    k.doc = std::move(doc);
+    k.choices = names;
     k.get = [ref, names](const T& t) {
       return KeyValue(names.at(static_cast<std::size_t>(ref(const_cast<T&>(t)))));
     };
@@ -110,7 +126,10 @@ class Schema {
   /// Three numbers in frame axes [x, y, z].
   KeySpec<T>& vec3(std::string path, std::function<Vec3&(T&)> ref, std::string unit, std::string doc) {
     KeySpec<T> k;
-    k.path = std::move(path); k.type = KeyType::Vec3; k.unit = std::move(unit); k.doc = std::move(doc);
+    k.path = std::move(path);
+    k.type = KeyType::Vec3;
+    k.unit = std::move(unit);
+    k.doc = std::move(doc);
     k.get = [ref](const T& t) { return KeyValue(ref(const_cast<T&>(t))); };
     k.set = [ref](T& t, const KeyValue& v) { ref(t) = std::get<Vec3>(v); };
     keys_.push_back(std::move(k));
@@ -132,7 +151,9 @@ const Schema<WallBox>& wallBoxSchema();
 /// enumName("numerics.kernel", 1) == "wendland_c2": the schema is the one place enum names are
 /// spelled. Throws std::logic_error when `path` is not an enum key or `value` is out of range.
 const std::string& enumName(const std::string& path, int value);
-inline const std::string& kernelName(KernelType k) { return enumName("numerics.kernel", static_cast<int>(k)); }
+inline const std::string& kernelName(KernelType k) {
+  return enumName("numerics.kernel", static_cast<int>(k));
+}
 inline const std::string& surfaceTensionName(SurfaceTensionModel m) {
   return enumName("physics.surface_tension", static_cast<int>(m));
 }

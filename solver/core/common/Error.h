@@ -10,7 +10,9 @@ class CaseError : public std::runtime_error {
  public:
   CaseError(std::string file, int line, std::string key, const std::string& what)
       : std::runtime_error(format(file, line, key, what)),
-        file_(std::move(file)), line_(line), key_(std::move(key)) {}
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key() const { return key_; }
@@ -35,7 +37,9 @@ class InstabilityError : public std::runtime_error {
   InstabilityError(long step, long particle, const std::string& quantity, const std::string& what)
       : std::runtime_error("unstable at step " + std::to_string(step) + ", particle " +
                            std::to_string(particle) + ", " + quantity + ": " + what),
-        step_(step), particle_(particle), quantity_(quantity) {}
+        step_(step),
+        particle_(particle),
+        quantity_(quantity) {}
   long step() const { return step_; }
   long particle() const { return particle_; }
   const std::string& quantity() const { return quantity_; }

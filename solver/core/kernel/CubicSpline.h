@@ -16,8 +16,7 @@ class CubicSpline {
   static constexpr double sigma() { return D == 2 ? 10.0 / (7.0 * kPi) : 1.0 / kPi; }
 
   explicit CubicSpline(double h)
-      : h_(h), inv_h_(1.0 / h), support_(2.0 * h),
-        w0_(sigma() / ipow<D>(h)), g0_(sigma() / ipow<D + 2>(h)) {}
+      : h_(h), inv_h_(1.0 / h), support_(2.0 * h), w0_(sigma() / ipow<D>(h)), g0_(sigma() / ipow<D + 2>(h)) {}
 
   double h() const { return h_; }
   double support() const { return support_; }

@@ -12,8 +12,11 @@ class WendlandC2 {
   static constexpr double sigma() { return D == 2 ? 7.0 / (4.0 * kPi) : 21.0 / (16.0 * kPi); }
 
   explicit WendlandC2(double h)
-      : h_(h), inv_h_(1.0 / h), support_(2.0 * h),
-        w0_(sigma() / ipow<D>(h)), g0_(-5.0 * sigma() / ipow<D + 2>(h)) {}
+      : h_(h),
+        inv_h_(1.0 / h),
+        support_(2.0 * h),
+        w0_(sigma() / ipow<D>(h)),
+        g0_(-5.0 * sigma() / ipow<D + 2>(h)) {}
 
   double h() const { return h_; }
   double support() const { return support_; }

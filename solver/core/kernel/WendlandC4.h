@@ -13,8 +13,11 @@ class WendlandC4 {
   static constexpr double sigma() { return D == 2 ? 9.0 / (4.0 * kPi) : 495.0 / (256.0 * kPi); }
 
   explicit WendlandC4(double h)
-      : h_(h), inv_h_(1.0 / h), support_(2.0 * h),
-        w0_(sigma() / ipow<D>(h)), g0_(-7.0 / 3.0 * sigma() / ipow<D + 2>(h)) {}
+      : h_(h),
+        inv_h_(1.0 / h),
+        support_(2.0 * h),
+        w0_(sigma() / ipow<D>(h)),
+        g0_(-7.0 / 3.0 * sigma() / ipow<D + 2>(h)) {}
 
   double h() const { return h_; }
   double support() const { return support_; }

@@ -60,8 +60,10 @@ class CellGrid {
       for (int a = 0; a < D; ++a)
         if (periodic_[a]) {
           const double L = period_len_[a];
-          if (d[a] > 0.5 * L) d[a] -= L;
-          else if (d[a] < -0.5 * L) d[a] += L;
+          if (d[a] > 0.5 * L)
+            d[a] -= L;
+          else if (d[a] < -0.5 * L)
+            d[a] += L;
         }
     return d;
   }

@@ -1,7 +1,8 @@
 #pragma once
 // Cell-linked list with a counting sort into cell order, and compact per-particle neighbour lists
-// (fixed stride, canonical order: ascending index) rebuilt every step. Fluid particles see fluid and wall neighbours; wall particles
-// see fluid neighbours only, unless wall-wall pairs are requested (conducting substrate).
+// (fixed stride, canonical order: ascending index) rebuilt every step. Fluid particles see fluid and wall
+// neighbours; wall particles see fluid neighbours only, unless wall-wall pairs are requested (conducting
+// substrate).
 #include <algorithm>
 #include <array>
 #include <cstdint>

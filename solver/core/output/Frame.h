@@ -43,14 +43,14 @@ struct Diagnostics {
   double time = 0.0;
   long step = 0;
   double dt = 0.0;
-  double mass = 0.0;                 ///< droplet/fluid mass, kg (per unit depth in 2D)
-  double momentum[3] = {0, 0, 0};    ///< frame axes
-  double kinetic_energy = 0.0;       ///< J
-  double internal_energy = 0.0;      ///< J (thermal + latent, relative to 0 K solid)
-  double total_energy = 0.0;         ///< kinetic + internal (+ heat taken by the substrate when tracked)
-  double substrate_heat = 0.0;       ///< heat that left the fluid into an isothermal substrate, J
-  double max_speed = 0.0;            ///< m/s
-  double solid_fraction = 0.0;       ///< mass fractions of the fluid
+  double mass = 0.0;               ///< droplet/fluid mass, kg (per unit depth in 2D)
+  double momentum[3] = {0, 0, 0};  ///< frame axes
+  double kinetic_energy = 0.0;     ///< J
+  double internal_energy = 0.0;    ///< J (thermal + latent, relative to 0 K solid)
+  double total_energy = 0.0;       ///< kinetic + internal (+ heat taken by the substrate when tracked)
+  double substrate_heat = 0.0;     ///< heat that left the fluid into an isothermal substrate, J
+  double max_speed = 0.0;          ///< m/s
+  double solid_fraction = 0.0;     ///< mass fractions of the fluid
   double mushy_fraction = 0.0;
   double liquid_fraction = 1.0;
 };

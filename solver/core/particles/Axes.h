@@ -12,8 +12,10 @@ namespace splat {
 template <int D>
 VecD<D> toInternal(const std::array<double, 3>& f) {
   VecD<D> v;
-  if constexpr (D == 2) v << f[0], f[2];
-  else v << f[0], f[1], f[2];
+  if constexpr (D == 2)
+    v << f[0], f[2];
+  else
+    v << f[0], f[1], f[2];
   return v;
 }
 

@@ -12,11 +12,11 @@
 namespace splat {
 
 struct Field {
-  std::string name;                      ///< frame array name when exported (e.g. "Temperature")
+  std::string name;  ///< frame array name when exported (e.g. "Temperature")
   int components = 1;
   ArrayType export_type = ArrayType::Float64;
   bool exported = true;
-  std::vector<double> values;            ///< components x particles, interleaved
+  std::vector<double> values;  ///< components x particles, interleaved
 };
 
 class FieldRegistry {
@@ -30,8 +30,8 @@ class FieldRegistry {
         throw std::logic_error("field '" + name + "' registered twice with different components");
       return existing;
     }
-    fields_.push_back({name, components, export_type, exported,
-                       std::vector<double>(particles * components, initial)});
+    fields_.push_back(
+        {name, components, export_type, exported, std::vector<double>(particles * components, initial)});
     return static_cast<int>(fields_.size()) - 1;
   }
   /// Index of the field called name, or -1.

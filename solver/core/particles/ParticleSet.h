@@ -23,18 +23,18 @@ class ParticleSet {
   using Vec = VecD<D>;
 
   // The hydrodynamic core's fields.
-  std::vector<Vec> x;              ///< position, m (internal axes: 2D is (x, z))
-  std::vector<Vec> v;              ///< velocity, m/s (walls: the extrapolated ghost velocity)
-  std::vector<Vec> a;              ///< acceleration of the last force evaluation, m/s^2
-  std::vector<Vec> vwall;          ///< prescribed velocity of a wall particle (0 for fluid), m/s
-  std::vector<double> rho;         ///< density, kg/m^3
-  std::vector<double> drho;        ///< continuity rate d rho/dt, kg/(m^3 s)
-  std::vector<double> p;           ///< pressure, Pa
-  std::vector<double> m;           ///< mass, kg (per unit depth in 2D)
-  std::vector<double> mu;          ///< dynamic viscosity, Pa s (models may vary it: mushy ramp)
-  std::vector<std::uint8_t> frozen;///< 1: a fluid particle held fixed (e.g. solid acting as wall)
-  std::vector<std::int64_t> id;    ///< stable identity across re-sorts
-  FieldRegistry fields;            ///< model fields (Temperature, InternalEnergy, ...)
+  std::vector<Vec> x;                ///< position, m (internal axes: 2D is (x, z))
+  std::vector<Vec> v;                ///< velocity, m/s (walls: the extrapolated ghost velocity)
+  std::vector<Vec> a;                ///< acceleration of the last force evaluation, m/s^2
+  std::vector<Vec> vwall;            ///< prescribed velocity of a wall particle (0 for fluid), m/s
+  std::vector<double> rho;           ///< density, kg/m^3
+  std::vector<double> drho;          ///< continuity rate d rho/dt, kg/(m^3 s)
+  std::vector<double> p;             ///< pressure, Pa
+  std::vector<double> m;             ///< mass, kg (per unit depth in 2D)
+  std::vector<double> mu;            ///< dynamic viscosity, Pa s (models may vary it: mushy ramp)
+  std::vector<std::uint8_t> frozen;  ///< 1: a fluid particle held fixed (e.g. solid acting as wall)
+  std::vector<std::int64_t> id;      ///< stable identity across re-sorts
+  FieldRegistry fields;              ///< model fields (Temperature, InternalEnergy, ...)
 
   std::size_t size() const { return x.size(); }
   std::size_t fluidCount() const { return fluid_count_; }

@@ -51,11 +51,11 @@ double sumOverParticles(long first, long last, F&& f) {
 /// One neighbour j of particle i, with what nearly every interaction needs, computed once.
 template <int D>
 struct Pair {
-  std::uint32_t j;   ///< neighbour index
-  bool wall;         ///< j is a wall particle
-  VecD<D> d;         ///< x_i - x_j (minimum image on periodic axes)
-  double r2;         ///< |d|^2
-  double r;          ///< |d|
+  std::uint32_t j;  ///< neighbour index
+  bool wall;        ///< j is a wall particle
+  VecD<D> d;        ///< x_i - x_j (minimum image on periodic axes)
+  double r2;        ///< |d|^2
+  double r;         ///< |d|
 };
 
 template <int D>

@@ -13,8 +13,8 @@
 #include "case/Case.h"
 #include "neighbour/NeighbourSearch.h"
 #include "output/Frame.h"
-#include "physics/PairLoop.h"
 #include "particles/ParticleSet.h"
+#include "physics/PairLoop.h"
 #include "physics/TaitEos.h"
 
 namespace splat {
@@ -22,15 +22,16 @@ namespace splat {
 /// Everything a model may read or change during a step.
 template <int D, class K>
 struct ModelContext {
-  ParticleSet<D>& particles;          ///< all fields; models add to particles.a (forces)
-  const NeighbourSearch<D>& search;   ///< neighbour lists of the current positions, grid(), separation()
-  const K& kernel;                    ///< W(r), gradFactor(r): grad_i W_ij = gradFactor(r) x_ij
+  ParticleSet<D>& particles;         ///< all fields; models add to particles.a (forces)
+  const NeighbourSearch<D>& search;  ///< neighbour lists of the current positions, grid(), separation()
+  const K& kernel;                   ///< W(r), gradFactor(r): grad_i W_ij = gradFactor(r) x_ij
   const TaitEos& eos;
   const Case& cs;
-  double time = 0.0;                  ///< physical time of the current positions
-  double dt = 0.0;                    ///< the step being taken (0 during initialisation)
+  double time = 0.0;  ///< physical time of the current positions
+  double dt = 0.0;    ///< the step being taken (0 during initialisation)
   long step = 0;
-  const std::vector<MatD<D>>* stress = nullptr;  ///< Eq. 3 tau of the fluid particles this step (null: not computed)
+  const std::vector<MatD<D>>* stress =
+      nullptr;  ///< Eq. 3 tau of the fluid particles this step (null: not computed)
 };
 
 /// A time-step limit proposed by a model ("thermal", "capillary", ...).

@@ -7,8 +7,13 @@ namespace splat {
 class TaitEos {
  public:
   TaitEos(double rho0, double c0, double gamma, double background)
-      : rho0_(rho0), c0_(c0), gamma_(gamma), inv_gamma_(1.0 / gamma), b_(c0 * c0 * rho0 / gamma),
-        background_(background), seven_(gamma == 7.0) {}
+      : rho0_(rho0),
+        c0_(c0),
+        gamma_(gamma),
+        inv_gamma_(1.0 / gamma),
+        b_(c0 * c0 * rho0 / gamma),
+        background_(background),
+        seven_(gamma == 7.0) {}
 
   double pressure(double rho) const {
     const double r = rho / rho0_;

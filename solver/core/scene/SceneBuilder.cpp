@@ -8,7 +8,8 @@
 namespace splat {
 
 template <int D>
-SceneBuilder<D>::SceneBuilder(double dx, double rho0, double mu, std::function<double(double)> W, double support)
+SceneBuilder<D>::SceneBuilder(double dx, double rho0, double mu, std::function<double(double)> W,
+                              double support)
     : dx_(dx), rho0_(rho0), mu_(mu), W_(std::move(W)), support_(support) {}
 
 template <int D>
@@ -118,13 +119,15 @@ void SceneBuilder<D>::addSubstrate(const Vec& lo, const Vec& hi, int layers, dou
 }
 
 template <int D>
-void SceneBuilder<D>::addWallBox(const Vec& lo, const Vec& hi, bool open_top, int layers, double temperature) {
+void SceneBuilder<D>::addWallBox(const Vec& lo, const Vec& hi, bool open_top, int layers,
+                                 double temperature) {
   // Lattice over the outer box; keep the points outside the inner box.
   Vec olo = lo - Vec::Constant(layers * dx_);
   Vec ohi = hi + Vec::Constant(layers * dx_);
   if (open_top) ohi[D - 1] = hi[D - 1];
   std::array<int, D> n;
-  for (int a = 0; a < D; ++a) n[a] = std::max(1, static_cast<int>(std::floor((ohi[a] - olo[a]) / dx_ + 1e-9)));
+  for (int a = 0; a < D; ++a)
+    n[a] = std::max(1, static_cast<int>(std::floor((ohi[a] - olo[a]) / dx_ + 1e-9)));
   std::array<int, D> k{};
   const double V = volumePerParticle(Lattice::Square);
   for (;;) {

@@ -16,9 +16,9 @@ namespace splat {
 template <int D>
 struct SubstrateSlab {
   bool enabled = false;
-  int layers = 0;                           ///< rows of wall particles below z = 0
-  double depth = 0.0;                       ///< wall thickness below z = 0 (layers x dx), m
-  VecD<D> half_extent = VecD<D>::Zero();    ///< lateral half sizes (last component unused), m
+  int layers = 0;                         ///< rows of wall particles below z = 0
+  double depth = 0.0;                     ///< wall thickness below z = 0 (layers x dx), m
+  VecD<D> half_extent = VecD<D>::Zero();  ///< lateral half sizes (last component unused), m
 };
 
 /// Wall layers needed to cover the kernel support: ceil(support/dx).

@@ -13,9 +13,12 @@ namespace {
 template <int D>
 std::unique_ptr<Simulation> makeForDimension(const Case& c) {
   switch (c.numerics.kernel) {
-    case KernelType::CubicSpline: return std::make_unique<SphSolver<D, CubicSpline<D>>>(c);
-    case KernelType::WendlandC2: return std::make_unique<SphSolver<D, WendlandC2<D>>>(c);
-    case KernelType::WendlandC4: return std::make_unique<SphSolver<D, WendlandC4<D>>>(c);
+    case KernelType::CubicSpline:
+      return std::make_unique<SphSolver<D, CubicSpline<D>>>(c);
+    case KernelType::WendlandC2:
+      return std::make_unique<SphSolver<D, WendlandC2<D>>>(c);
+    case KernelType::WendlandC4:
+      return std::make_unique<SphSolver<D, WendlandC4<D>>>(c);
   }
   throw CaseError(c.source_file, 0, "numerics.kernel", "unknown kernel");
 }

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "neighbour/NeighbourSearch.h"
-#include "physics/hydro/Hydrodynamics.h"
 #include "physics/PhysicsModel.h"
 #include "physics/TaitEos.h"
+#include "physics/hydro/Hydrodynamics.h"
 #include "scene/SceneBuilder.h"
 #include "sim/Simulation.h"
 #include "sim/StabilityGuard.h"

@@ -14,17 +14,24 @@ namespace splat {
 
 template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c)
-    : case_(c), kernel_(c.smoothingLength()), eos_(c.material.density, 1.0, 7.0, 0.0),
-      search_(kernel_.support()), control_(c.time) {
+    : case_(c),
+      kernel_(c.smoothingLength()),
+      eos_(c.material.density, 1.0, 7.0, 0.0),
+      search_(kernel_.support()),
+      control_(c.time) {
   search_.grid().setCellsPerSupport(c.numerics.cells_per_support);
   const K& k = kernel_;
-  setUp(buildScene<D>(c, [k](double r) { return k.W(r); }, kernel_.support()));
+  setUp(buildScene<D>(
+      c, [k](double r) { return k.W(r); }, kernel_.support()));
 }
 
 template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c, Scene<D> scene, const std::function<void(CellGrid<D>&)>& configure)
-    : case_(c), kernel_(c.smoothingLength()), eos_(c.material.density, 1.0, 7.0, 0.0),
-      search_(kernel_.support()), control_(c.time) {
+    : case_(c),
+      kernel_(c.smoothingLength()),
+      eos_(c.material.density, 1.0, 7.0, 0.0),
+      search_(kernel_.support()),
+      control_(c.time) {
   search_.grid().setCellsPerSupport(c.numerics.cells_per_support);
   if (configure) configure(search_.grid());
   setUp(std::move(scene));
@@ -36,7 +43,8 @@ void SphSolver<D, K>::setUp(Scene<D> scene) {
   if (c.dimension != D)
     throw CaseError(c.source_file, 0, "dimension", "solver built for dimension " + std::to_string(D));
   ps_ = std::move(scene.particles);
-  if (ps_.fluidCount() == 0) throw CaseError(c.source_file, 0, "droplet.enabled", "the scene has no fluid particles");
+  if (ps_.fluidCount() == 0)
+    throw CaseError(c.source_file, 0, "droplet.enabled", "the scene has no fluid particles");
   double zlo = 1e300, zhi = -1e300;
   for (std::size_t i = 0; i < ps_.fluidCount(); ++i) {
     zlo = std::min(zlo, ps_.x[i][D - 1]);
@@ -87,9 +95,9 @@ void SphSolver<D, K>::initialiseThermalFields(const std::vector<double>& tempera
     }
     const double Tm = mat.melting_temperature;
     const bool liquid = T >= Tm;
-    ps_.fields.values(fU)[i] = liquid ? mat.specific_heat_solid * Tm + mat.latent_heat +
-                                           mat.specific_heat_liquid * (T - Tm)
-                                      : mat.specific_heat_solid * T;
+    ps_.fields.values(fU)[i] =
+        liquid ? mat.specific_heat_solid * Tm + mat.latent_heat + mat.specific_heat_liquid * (T - Tm)
+               : mat.specific_heat_solid * T;
     ps_.fields.values(fF)[i] = liquid ? 1.0 : 0.0;
     ps_.fields.values(fP)[i] = liquid ? 2.0 : 0.0;
   }
@@ -98,7 +106,8 @@ void SphSolver<D, K>::initialiseThermalFields(const std::vector<double>& tempera
 template <int D, class K>
 typename SphSolver<D, K>::Context SphSolver<D, K>::context(double dt) const {
   // Models get the particles to change; the const stages (dtLimit, finished, diagnostics) do not.
-  return Context{const_cast<ParticleSet<D>&>(ps_), search_, kernel_, eos_, case_, time_, dt, steps_, hydro_->stress()};
+  return Context{
+      const_cast<ParticleSet<D>&>(ps_), search_, kernel_, eos_, case_, time_, dt, steps_, hydro_->stress()};
 }
 
 template <int D, class K>
@@ -153,8 +162,10 @@ template <int D, class K>
 void SphSolver<D, K>::step() {
   auto [dt, governing] = nextDt();
   const double remaining = step_limit_ - time_;
-  if (remaining > 0 && remaining < dt * (1.0 + 1e-9)) dt = remaining;
-  else if (remaining > 0 && remaining < 2.0 * dt) dt = 0.5 * remaining;  // no sliver step before an output
+  if (remaining > 0 && remaining < dt * (1.0 + 1e-9))
+    dt = remaining;
+  else if (remaining > 0 && remaining < 2.0 * dt)
+    dt = 0.5 * remaining;  // no sliver step before an output
   const long nf = static_cast<long>(ps_.fluidCount());
   const long n = static_cast<long>(ps_.size());
   const int interval = case_.numerics.reorder_interval;

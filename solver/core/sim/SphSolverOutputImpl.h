@@ -86,8 +86,10 @@ Frame SphSolver<D, K>::frame() const {
   field("SubstrateOrigin", {0.0, 0.0, 0.0});
   field("SubstrateNormal", {0.0, 0.0, 1.0});
   for (auto& a : f.field_data)
-    if (a.name == "Step") a.type = ArrayType::Int64;
-    else if (a.name == "Dimension") a.type = ArrayType::Int32;
+    if (a.name == "Step")
+      a.type = ArrayType::Int64;
+    else if (a.name == "Dimension")
+      a.type = ArrayType::Int32;
   return f;
 }
 
@@ -99,9 +101,12 @@ FluidSample SphSolver<D, K>::fluidSample(const std::vector<std::string>& fields)
   for (std::size_t i = 0; i < nf; ++i) toFrame<D>(ps_.x[i], &s.positions[3 * i]);
   for (const std::string& name : fields) {
     const std::vector<double>* src = nullptr;
-    if (name == "Pressure") src = &ps_.p;
-    else if (name == "Density") src = &ps_.rho;
-    else if (name == "Mass") src = &ps_.m;
+    if (name == "Pressure")
+      src = &ps_.p;
+    else if (name == "Density")
+      src = &ps_.rho;
+    else if (name == "Mass")
+      src = &ps_.m;
     else {
       const int k = ps_.fields.find(name);
       if (k < 0 || ps_.fields[k].components != 1)
@@ -117,12 +122,14 @@ template <int D, class K>
 void SphSolver<D, K>::setFluidMotion(const std::vector<double>& velocities, double mu) {
   const std::size_t nf = ps_.fluidCount();
   if (velocities.size() != 3 * nf)
-    throw std::invalid_argument("setFluidMotion: " + std::to_string(velocities.size()) +
-                                " velocities for " + std::to_string(nf) + " fluid particles (3 each)");
+    throw std::invalid_argument("setFluidMotion: " + std::to_string(velocities.size()) + " velocities for " +
+                                std::to_string(nf) + " fluid particles (3 each)");
   for (std::size_t i = 0; i < nf; ++i) {
     const double* v = &velocities[3 * i];
-    if constexpr (D == 2) ps_.v[i] << v[0], v[2];  // frame (x, y, z) -> internal (x, z)
-    else ps_.v[i] << v[0], v[1], v[2];
+    if constexpr (D == 2)
+      ps_.v[i] << v[0], v[2];  // frame (x, y, z) -> internal (x, z)
+    else
+      ps_.v[i] << v[0], v[1], v[2];
     ps_.mu[i] = mu;
   }
   refresh();

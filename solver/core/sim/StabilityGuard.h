@@ -28,24 +28,29 @@ class StabilityGuard {
   static void checkKinematics(const ParticleSet<D>& ps, double c0, const SubstrateSlab<D>& slab, long step) {
     const long nf = static_cast<long>(ps.fluidCount());
     const double vmax2 = kMaxMach * kMaxMach * c0 * c0;
-    const double bad = maxOverParticles(0, nf, [&](std::size_t i) { return kinematicsOk(ps, i, vmax2, slab) ? 0.0 : 1.0; });
+    const double bad =
+        maxOverParticles(0, nf, [&](std::size_t i) { return kinematicsOk(ps, i, vmax2, slab) ? 0.0 : 1.0; });
     if (bad == 0.0) return;
     for (long i = 0; i < nf; ++i) {
       const auto& x = ps.x[i];
       const auto& v = ps.v[i];
       if (!x.allFinite())
-        fail(step, ps.id[i], "position", "non-finite position " + vec(x) + "; reduce dt (time.cfl or time.dt)");
+        fail(step, ps.id[i], "position",
+             "non-finite position " + vec(x) + "; reduce dt (time.cfl or time.dt)");
       if (!v.allFinite())
-        fail(step, ps.id[i], "velocity", "non-finite velocity " + vec(v) + "; reduce dt (time.cfl or time.dt)");
+        fail(step, ps.id[i], "velocity",
+             "non-finite velocity " + vec(v) + "; reduce dt (time.cfl or time.dt)");
       if (v.squaredNorm() > vmax2)
         fail(step, ps.id[i], "velocity",
              "speed " + num(v.norm()) + " m/s = " + num(v.norm() / c0) + " c0 exceeds " + num(kMaxMach) +
-                 " c0 (c0 = " + num(c0) + " m/s; WCSPH needs Mach < 0.1); reduce dt (time.cfl or time.dt) or "
+                 " c0 (c0 = " + num(c0) +
+                 " m/s; WCSPH needs Mach < 0.1); reduce dt (time.cfl or time.dt) or "
                  "raise numerics.sound_speed");
       if (belowSubstrate(x, slab))
         fail(step, ps.id[i], "position",
              "fluid particle at z = " + num(x[D - 1]) + " m passed through the substrate (wall thickness " +
-                 num(slab.depth) + " m); reduce dt or raise numerics.sound_speed so the wall pressure stops it");
+                 num(slab.depth) +
+                 " m); reduce dt or raise numerics.sound_speed so the wall pressure stops it");
     }
   }
 
@@ -54,15 +59,18 @@ class StabilityGuard {
   static void checkFields(const ParticleSet<D>& ps, long step) {
     const long nf = static_cast<long>(ps.fluidCount());
     const double bad = maxOverParticles(0, nf, [&](std::size_t i) {
-      return ps.rho[i] > 0.0 && std::isfinite(ps.rho[i]) && std::isfinite(ps.p[i]) && ps.a[i].allFinite() ? 0.0 : 1.0;
+      return ps.rho[i] > 0.0 && std::isfinite(ps.rho[i]) && std::isfinite(ps.p[i]) && ps.a[i].allFinite()
+                 ? 0.0
+                 : 1.0;
     });
     if (bad == 0.0) return;
     // Name the cause, not its spread: a bad density poisons its neighbours' accelerations.
     for (long i = 0; i < nf; ++i)
       if (!(ps.rho[i] > 0.0 && std::isfinite(ps.rho[i])))
         fail(step, ps.id[i], "density",
-             "density " + num(ps.rho[i]) + " kg/m^3 (must be finite and positive); reduce dt or raise "
-             "numerics.sound_speed");
+             "density " + num(ps.rho[i]) +
+                 " kg/m^3 (must be finite and positive); reduce dt or raise "
+                 "numerics.sound_speed");
     for (long i = 0; i < nf; ++i)
       if (!std::isfinite(ps.p[i]))
         fail(step, ps.id[i], "pressure", "non-finite pressure " + num(ps.p[i]) + " Pa; reduce dt");
@@ -85,7 +93,8 @@ class StabilityGuard {
     const auto& v = ps.v[i];
     return x.allFinite() && v.allFinite() && v.squaredNorm() <= vmax2 && !belowSubstrate(x, slab);
   }
-  [[noreturn]] static void fail(long step, std::int64_t id, const std::string& quantity, const std::string& what) {
+  [[noreturn]] static void fail(long step, std::int64_t id, const std::string& quantity,
+                                const std::string& what) {
     throw InstabilityError(step, static_cast<long>(id), quantity, what);
   }
   static std::string num(double v) {

@@ -10,8 +10,9 @@ namespace splat {
 struct DtStatistics {
   long steps = 0;
   double min = 0.0, max = 0.0, mean = 0.0;
-  std::map<std::string, long> governing;  ///< limit name (cfl, viscous, force, capillary, thermal, fixed) -> steps
-  std::vector<double> histogram_edges;     ///< log-spaced bin edges, s
+  std::map<std::string, long>
+      governing;  ///< limit name (cfl, viscous, force, capillary, thermal, fixed) -> steps
+  std::vector<double> histogram_edges;  ///< log-spaced bin edges, s
   std::vector<long> histogram_counts;
 };
 

@@ -37,13 +37,18 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   using Vec = VecD<D>;
 
   explicit EnergyEquation(const Case& c)
-      : mat_(c.material), heat_(c.physics.heat),
+      : mat_(c.material),
+        heat_(c.physics.heat),
         rule_(EnthalpyRule::of(c.material, c.physics.phase == PhaseModelType::Enthalpy)),
-        conducting_(c.substrate.thermal == SubstrateThermal::Conducting), sub_(c.substrate),
-        viscous_heating_(c.physics.viscous_heating && c.numerics.viscosity == ViscosityModel::NewtonianStress),
+        conducting_(c.substrate.thermal == SubstrateThermal::Conducting),
+        sub_(c.substrate),
+        viscous_heating_(c.physics.viscous_heating &&
+                         c.numerics.viscosity == ViscosityModel::NewtonianStress),
         no_slip_(c.substrate.condition == WallCondition::NoSlip),
-        ah_alpha_(c.physics.artificial_heat_alpha), ah_beta_(c.physics.artificial_heat_beta),
-        coef_(c.time.thermal_coefficient), dx_(c.numerics.spacing),
+        ah_alpha_(c.physics.artificial_heat_alpha),
+        ah_beta_(c.physics.artificial_heat_beta),
+        coef_(c.time.thermal_coefficient),
+        dx_(c.numerics.spacing),
         substrate_plane_(c.substrate.enabled && c.wall_boxes.empty()) {}
 
   std::string name() const override {
@@ -85,7 +90,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     const long n = static_cast<long>(conducting_ ? ps.size() : ps.fluidCount());
     const long nf = static_cast<long>(ps.fluidCount());
     forEachParticle(0, n, [&](std::size_t i) { u[i] += du[i] * dt_part; });
-    if (!conducting_) substrate_heat_ += sumOverParticles(0, nf, [&](std::size_t i) { return ps.m[i] * qw[i] * dt_part; });
+    if (!conducting_)
+      substrate_heat_ += sumOverParticles(0, nf, [&](std::size_t i) { return ps.m[i] * qw[i] * dt_part; });
     updateStates(ps);
   }
 
@@ -119,7 +125,9 @@ class EnergyEquation final : public PhysicsModel<D, K> {
 
  private:
   /// Thermal mass rho_sub V of a conducting wall particle, V = m/rho0 (its lattice volume).
-  double wallThermalMass(const ParticleSet<D>& ps, std::size_t j) const { return sub_.density * ps.m[j] / rho0_; }
+  double wallThermalMass(const ParticleSet<D>& ps, std::size_t j) const {
+    return sub_.density * ps.m[j] / rho0_;
+  }
 
   double wallEnergy(const ParticleSet<D>& ps) const {
     if (!conducting_) return 0.0;
@@ -190,7 +198,9 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     // by half a step, and in the stiff water-hammer phase that drifts the energy budget by percent.
     vend_.resize(nf);
     const double half = 0.5 * ctx.dt;
-    forEachParticle(0, nf, [&](std::size_t i) { vend_[i] = ps.frozen[i] ? Vec(Vec::Zero()) : Vec(ps.v[i] + half * ps.a[i]); });
+    forEachParticle(0, nf, [&](std::size_t i) {
+      vend_[i] = ps.frozen[i] ? Vec(Vec::Zero()) : Vec(ps.v[i] + half * ps.a[i]);
+    });
     loop.forEach(0, last, [&](std::size_t i) {
       const bool iwall = loop.isWall(i);
       const Vec xi = ps.x[i];
@@ -258,7 +268,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
           // The wall's no-slip traction (hydro/NoSlipWallTraction.h): its work on the fluid,
           // -a_w . (v_i - v_wall), all goes to i.
           if (no_slip_)
-            rate -= noSlipWallAcceleration(ps.m[j], ps.mu[i], F, r2, eta2, rhoi, rj, Vec(ps.v[i] - ps.v[j])).dot(vij);
+            rate -= noSlipWallAcceleration(ps.m[j], ps.mu[i], F, r2, eta2, rhoi, rj, Vec(ps.v[i] - ps.v[j]))
+                        .dot(vij);
         } else if (viscous_heating_) {
           const MatD<D> S = tau[i] / (rhoi * rhoi) + tau[j] / (rj * rj);
           rate -= share * ps.m[j] * vij.dot(S * gradW);

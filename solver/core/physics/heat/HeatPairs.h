@@ -23,8 +23,8 @@ inline double pairConductance(double ki, double kj, double r, double contact_res
 }
 
 /// The series form with the interface at fraction `frac_i` of r from particle i (a fluid particle
-/// facing the substrate plane z = 0: frac_i = z_i/(z_i - z_j)): 2 r/(frac_i r/k_i + (1 - frac_i) r/k_j + R_c).
-/// k_j <= 0 stands for an isothermal wall: its side adds no resistance (the wall surface is at T_j), so
+/// facing the substrate plane z = 0: frac_i = z_i/(z_i - z_j)): 2 r/(frac_i r/k_i + (1 - frac_i) r/k_j +
+/// R_c). k_j <= 0 stands for an isothermal wall: its side adds no resistance (the wall surface is at T_j), so
 /// the wall temperature holds at the plane z = 0 rather than at the wall particle's centre.
 inline double interfaceConductance(double ki, double kj, double r, double frac_i, double contact_resistance) {
   const double wall_side = kj > 0.0 ? (1.0 - frac_i) * r / kj : 0.0;
@@ -34,13 +34,14 @@ inline double interfaceConductance(double ki, double kj, double r, double frac_i
 /// The common pair factor: du_i/dt contribution = factor (T_i - T_j) with
 /// factor = m_j C_ij/(rho_i rho_j) x_ij.grad_i W/(r^2 + eta^2) = m_j C_ij F r^2 /(rho_i rho_j (r^2 + eta^2)),
 /// F = gradFactor(r) (negative), so heat flows from hot to cold.
-inline double heatPairFactor(double mj, double rhoi, double rhoj, double conductance, double gradFactor, double r2,
-                             double eta2) {
+inline double heatPairFactor(double mj, double rhoi, double rhoj, double conductance, double gradFactor,
+                             double r2, double eta2) {
   return mj * conductance * gradFactor * r2 / (rhoi * rhoj * (r2 + eta2));
 }
 
 /// q of Eq. 7 (units of a dynamic viscosity, kg/(m s)).
-inline double artificialHeatQ(double alpha, double beta, double h, double rho, double sound_speed, double div_v) {
+inline double artificialHeatQ(double alpha, double beta, double h, double rho, double sound_speed,
+                              double div_v) {
   const double a = div_v < 0.0 ? -div_v : div_v;
   return alpha * h * rho * sound_speed * a + beta * h * h * rho * a * a;
 }

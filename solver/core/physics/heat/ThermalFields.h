@@ -6,12 +6,12 @@
 namespace splat {
 
 struct ThermalFields {
-  int u = -1;        ///< InternalEnergy, J/kg (walls: the substrate's own c T when conducting)
-  int T = -1;        ///< Temperature, K
-  int f = -1;        ///< LiquidFraction, 0-1
-  int phase = -1;    ///< Phase (Int32: 0 solid, 1 mushy, 2 liquid)
-  int dudt = -1;     ///< du/dt of the last force evaluation (not exported; survives re-sorts)
-  int wall_heat = -1;///< per fluid particle: heat rate into isothermal walls, W/kg (not exported)
+  int u = -1;          ///< InternalEnergy, J/kg (walls: the substrate's own c T when conducting)
+  int T = -1;          ///< Temperature, K
+  int f = -1;          ///< LiquidFraction, 0-1
+  int phase = -1;      ///< Phase (Int32: 0 solid, 1 mushy, 2 liquid)
+  int dudt = -1;       ///< du/dt of the last force evaluation (not exported; survives re-sorts)
+  int wall_heat = -1;  ///< per fluid particle: heat rate into isothermal walls, W/kg (not exported)
 
   template <int D>
   static ThermalFields registerIn(ParticleSet<D>& ps, double initial_temperature) {

@@ -20,7 +20,7 @@ class AdamiWalls {
       double sw = 0.0, sp = 0.0;
       Vec srx = Vec::Zero(), sv = Vec::Zero();
       loop.forEachNeighbour(w, [&](const Pair<D>& p) {
-        if (p.wall) return;  // wall-wall pairs (when listed) do not count
+        if (p.wall) return;              // wall-wall pairs (when listed) do not count
         const double W = kernel.W(p.r);  // p.d = x_w - x_f
         sw += W;
         sp += ps.p[p.j] * W;

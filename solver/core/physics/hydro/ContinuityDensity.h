@@ -21,7 +21,9 @@ class ContinuityDensity final : public DensityFormulation<D, K> {
  public:
   using Vec = VecD<D>;
   explicit ContinuityDensity(const Case& c)
-      : delta_(c.numerics.density_diffusion), h_(c.smoothingLength()), p_cav_(c.numerics.cavitation_pressure) {}
+      : delta_(c.numerics.density_diffusion),
+        h_(c.smoothingLength()),
+        p_cav_(c.numerics.cavitation_pressure) {}
 
   std::string name() const override { return "density/continuity"; }
 

@@ -26,7 +26,8 @@ class DensityFormulation {
   virtual void afterSearch(ParticleSet<D>&, const PairLoop<D>&, const K&, double half_dt) = 0;
   /// p_i = EOS(rho_i) of every fluid particle, with the formulation's free-surface treatment.
   virtual void pressures(ParticleSet<D>& ps, const TaitEos& eos) const {
-    forEachParticle(0, static_cast<long>(ps.fluidCount()), [&](std::size_t i) { ps.p[i] = eos.pressure(ps.rho[i]); });
+    forEachParticle(0, static_cast<long>(ps.fluidCount()),
+                    [&](std::size_t i) { ps.p[i] = eos.pressure(ps.rho[i]); });
   }
   /// At the end of a step (x, v, a of step n+1 known): what the next step needs.
   virtual void afterStep(ParticleSet<D>&, const PairLoop<D>&, const K&, const TaitEos&) {}

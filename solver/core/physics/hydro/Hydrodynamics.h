@@ -22,8 +22,10 @@ namespace splat {
 template <int D, class K>
 std::unique_ptr<DensityFormulation<D, K>> makeDensityFormulation(const Case& c) {
   switch (c.numerics.density) {
-    case DensityModel::Summation: return std::make_unique<SummationDensity<D, K>>();
-    case DensityModel::Continuity: return std::make_unique<ContinuityDensity<D, K>>(c);
+    case DensityModel::Summation:
+      return std::make_unique<SummationDensity<D, K>>();
+    case DensityModel::Continuity:
+      return std::make_unique<ContinuityDensity<D, K>>(c);
   }
   return std::make_unique<SummationDensity<D, K>>();
 }
@@ -33,8 +35,10 @@ class Hydrodynamics {
  public:
   using Vec = VecD<D>;
 
-  Hydrodynamics(const Case& c, const TaitEos& eos, const K& kernel, const Vec& gravity, const SubstrateSlab<D>& slab)
-      : density_(makeDensityFormulation<D, K>(c)), walls_(c, gravity),
+  Hydrodynamics(const Case& c, const TaitEos& eos, const K& kernel, const Vec& gravity,
+                const SubstrateSlab<D>& slab)
+      : density_(makeDensityFormulation<D, K>(c)),
+        walls_(c, gravity),
         stress_(c.numerics.viscosity == ViscosityModel::NewtonianStress) {
     momentum_.configure(c, eos, kernel, gravity);
     momentum_.template term<WallRepulsion>().setSubstrate(slab);

@@ -57,9 +57,10 @@ class MomentumEquationOf {
       loop.forEachNeighbour(i, [&](const Pair<D>& p) SPLAT_INLINE_LAMBDA {
         const double F = kernel.gradFactor(p.r);
         const Vec gradW = F * p.d;
-        const Vec vij = vi - (p.wall ? ps.vwall[p.j] : ps.v[p.j]);  // physical: walls at their prescribed speed
-        const MomentumPair<D> mp{i, p.j, p.wall, p.d, p.r2, p.r, F, gradW, vij, vij.dot(p.d),
-                                 vi, rhoi, ps.rho[p.j], ps.m[p.j], mui};
+        const Vec vij =
+            vi - (p.wall ? ps.vwall[p.j] : ps.v[p.j]);  // physical: walls at their prescribed speed
+        const MomentumPair<D> mp{i,   p.j,          p.wall, p.d,  p.r2,        p.r,       F,  gradW,
+                                 vij, vij.dot(p.d), vi,     rhoi, ps.rho[p.j], ps.m[p.j], mui};
         double s = 0.0;  // the terms of the form -m_j s grad_i W_ij share one vector update
         ((on[I] ? std::get<I>(terms_).pair(mp, s, acc) : void()), ...);
         acc -= (mp.mj * s) * gradW;
@@ -69,15 +70,14 @@ class MomentumEquationOf {
     });
   }
 
-
   Vec gravity_ = Vec::Zero();
   std::tuple<Terms<D, K>...> terms_;
 };
 
 /// The registered momentum terms (order = summation order of a pair's contributions).
 template <int D, class K>
-using MomentumEquation = MomentumEquationOf<D, K, SymmetricPressure, ArtificialViscosity, ArtificialStress,
-                                            WallRepulsion, NoSlipWallTraction, NewtonianStressViscosity,
-                                            MorrisViscosity>;
+using MomentumEquation =
+    MomentumEquationOf<D, K, SymmetricPressure, ArtificialViscosity, ArtificialStress, WallRepulsion,
+                       NoSlipWallTraction, NewtonianStressViscosity, MorrisViscosity>;
 
 }  // namespace splat

@@ -21,13 +21,13 @@ template <int D>
 struct MomentumPair {
   std::size_t i;
   std::uint32_t j;
-  bool wall;           ///< j is a wall particle
-  VecD<D> d;           ///< x_ij = x_i - x_j
+  bool wall;  ///< j is a wall particle
+  VecD<D> d;  ///< x_ij = x_i - x_j
   double r2, r;
-  double F;            ///< grad_i W_ij = F x_ij
+  double F;  ///< grad_i W_ij = F x_ij
   VecD<D> gradW;
-  VecD<D> vij;         ///< v_i - v_j (a wall moves with its prescribed velocity)
-  double vr;           ///< v_ij . x_ij
+  VecD<D> vij;  ///< v_i - v_j (a wall moves with its prescribed velocity)
+  double vr;    ///< v_ij . x_ij
   VecD<D> vi;
   double rhoi, rhoj, mj, mui;
 };

@@ -16,7 +16,8 @@ namespace splat {
 
 /// tau of every fluid particle (Eq. 3).
 template <int D, class K>
-void newtonianStress(const ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, std::vector<MatD<D>>& tau) {
+void newtonianStress(const ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel,
+                     std::vector<MatD<D>>& tau) {
   using Mat = MatD<D>;
   tau.resize(ps.fluidCount());
   loop.forEachFluid([&](std::size_t i) {

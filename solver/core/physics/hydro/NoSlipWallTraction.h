@@ -14,8 +14,8 @@ namespace splat {
 
 /// Acceleration of fluid particle i by no-slip wall particle j (vg = v_i - v_ghost,j).
 template <class Vec>
-SPLAT_INLINE Vec noSlipWallAcceleration(double mj, double mui, double F, double r2, double eta2, double rhoi, double rhoj,
-                           const Vec& vg) {
+SPLAT_INLINE Vec noSlipWallAcceleration(double mj, double mui, double F, double r2, double eta2, double rhoi,
+                                        double rhoj, const Vec& vg) {
   return (mj * 2.0 * mui * F * r2 / ((r2 + eta2) * rhoi * rhoj)) * vg;
 }
 

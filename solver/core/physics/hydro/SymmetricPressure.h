@@ -16,11 +16,14 @@ namespace splat {
 template <int D, class K>
 class SymmetricPressure : public MomentumTerm<D> {
  public:
-  void configure(const Case& c, const TaitEos&, const K&) { this->on = c.numerics.pressure_term == PressureTerm::Symmetric; }
+  void configure(const Case& c, const TaitEos&, const K&) {
+    this->on = c.numerics.pressure_term == PressureTerm::Symmetric;
+  }
   void prepare(const MomentumInputs<D>& in) {
     const auto& ps = in.ps;
     pr2_.resize(ps.size());  // once per particle, not per pair
-    forEachParticle(0, static_cast<long>(ps.size()), [&](std::size_t j) { pr2_[j] = ps.p[j] / (ps.rho[j] * ps.rho[j]); });
+    forEachParticle(0, static_cast<long>(ps.size()),
+                    [&](std::size_t j) { pr2_[j] = ps.p[j] / (ps.rho[j] * ps.rho[j]); });
   }
   SPLAT_INLINE void pair(const MomentumPair<D>& p, double& s, VecD<D>&) const {
     s += p.wall ? std::max(pr2_[p.i], 0.0) + std::max(pr2_[p.j], 0.0) : pr2_[p.i] + pr2_[p.j];

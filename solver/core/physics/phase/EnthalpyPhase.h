@@ -40,14 +40,17 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   using Context = ModelContext<D, K>;
 
   explicit EnthalpyPhase(const Case& c)
-      : solid_is_wall_(c.physics.solid_is_wall), ramp_(c.physics.mushy_viscosity_factor),
-        mu_l_(c.material.viscosity), stop_(c.physics.stop_when_solid),
+      : solid_is_wall_(c.physics.solid_is_wall),
+        ramp_(c.physics.mushy_viscosity_factor),
+        mu_l_(c.material.viscosity),
+        stop_(c.physics.stop_when_solid),
         heat_(c.physics.heat != HeatModel::None),
         quiescent_on_(c.physics.freeze_quiescent && c.droplet.enabled && c.droplet.speed > 0),
         quiet_speed_(c.physics.quiescent_speed_ratio * c.droplet.speed),
         quiet_time_(c.physics.quiescent_duration),
         eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled),
-        half_(substrateHalfExtent(c)), top_(c.physics.ejecta_height_ratio * c.droplet.diameter) {}
+        half_(substrateHalfExtent(c)),
+        top_(c.physics.ejecta_height_ratio * c.droplet.diameter) {}
 
   bool hydrodynamicsStopped(const Context& ctx) const override {
     if (!heat_) return false;  // without a thermal limit there would be no dt at all
@@ -61,7 +64,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
 
   void initialise(Context& ctx) override {
     f_ = ThermalFields::find(ctx.particles);
-    ejected_ = ctx.particles.addField("Ejected", 0.0, 1, ArrayType::Int32);  // exported: metrics leave them out
+    ejected_ =
+        ctx.particles.addField("Ejected", 0.0, 1, ArrayType::Int32);  // exported: metrics leave them out
     if (f_.phase < 0 || f_.f < 0)
       throw CaseError(ctx.cs.source_file, 0, "physics.phase",
                       "phase change needs a heat model for the particle energy; set physics.heat");

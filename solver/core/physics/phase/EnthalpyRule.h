@@ -25,9 +25,15 @@ struct ThermalState {
 class EnthalpyRule {
  public:
   /// latent = false: no phase change (u = c_l T for every T; always liquid), for physics.phase = none.
-  EnthalpyRule(double c_solid, double c_liquid, double melting_temperature, double latent_heat, bool latent = true)
-      : cs_(c_solid), cl_(c_liquid), tm_(melting_temperature), L_(latent_heat), latent_(latent),
-        u_solidus_(c_solid * melting_temperature), u_liquidus_(c_solid * melting_temperature + latent_heat) {}
+  EnthalpyRule(double c_solid, double c_liquid, double melting_temperature, double latent_heat,
+               bool latent = true)
+      : cs_(c_solid),
+        cl_(c_liquid),
+        tm_(melting_temperature),
+        L_(latent_heat),
+        latent_(latent),
+        u_solidus_(c_solid * melting_temperature),
+        u_liquidus_(c_solid * melting_temperature + latent_heat) {}
 
   static EnthalpyRule of(const Material& m, bool latent = true) {
     return {m.specific_heat_solid, m.specific_heat_liquid, m.melting_temperature, m.latent_heat, latent};

@@ -1,12 +1,12 @@
 #include "physics/surface/CalibrationFile.h"
 
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "case/Schema.h"
 #include "common/Error.h"
@@ -105,7 +105,8 @@ void writeCalibrationFile(const std::string& path, const std::vector<Calibration
       << "spacing_exponent = " << r.spacing_exponent << "     # C ~ (spacing/dx)^exponent elsewhere\n"
       << "strength = " << r.strength << "           # strength used in the calibration runs\n"
       << "radii = " << list(r.radii) << "   # m\n"
-      << "pressures = " << list(r.pressures) << "   # Pa, interior mechanical pressure (EOS + pair virial) at `strength`\n"
+      << "pressures = " << list(r.pressures)
+      << "   # Pa, interior mechanical pressure (EOS + pair virial) at `strength`\n"
       << "laplace_rel_error = " << r.laplace_rel_error << "\n"
       << "period_rel_error = " << r.period_rel_error << "\n"
       << "adhesion = " << r.adhesion << "\n"
@@ -130,14 +131,15 @@ CalibrationRelation findRelation(const Case& c, const std::string& path) {
   auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); };
   for (const auto& r : readCalibrationFile(path))
     if (r.model == model && r.dimension == c.dimension && r.kernel == kernel &&
-        same(r.smoothing_ratio, c.numerics.smoothing_ratio) && same(r.cutoff_ratio, c.physics.lj_cutoff_ratio) &&
+        same(r.smoothing_ratio, c.numerics.smoothing_ratio) &&
+        same(r.cutoff_ratio, c.physics.lj_cutoff_ratio) &&
         (!lj || same(r.sigma_ratio, c.physics.lj_sigma_ratio)))
       return r;
   std::ostringstream s;
   s << "no relation for model " << model << ", dimension " << c.dimension << ", kernel " << kernel
     << ", smoothing_ratio " << c.numerics.smoothing_ratio << ", cutoff_ratio " << c.physics.lj_cutoff_ratio
-    << (lj ? ", sigma_ratio " + std::to_string(c.physics.lj_sigma_ratio) : std::string())
-    << " in " << path << "; run `splatsph calibrate` for it";
+    << (lj ? ", sigma_ratio " + std::to_string(c.physics.lj_sigma_ratio) : std::string()) << " in " << path
+    << "; run `splatsph calibrate` for it";
   throw CaseError(c.source_file, 0, "physics.calibration_file", s.str());
 }
 

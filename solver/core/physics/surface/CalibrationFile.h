@@ -12,13 +12,13 @@
 namespace splat {
 
 struct CalibrationRelation {
-  std::string model;            ///< "pairwise_cosine" or "lennard_jones"
+  std::string model;  ///< "pairwise_cosine" or "lennard_jones"
   int dimension = 2;
-  std::string kernel;           ///< "cubic_spline", "wendland_c2", "wendland_c4"
+  std::string kernel;  ///< "cubic_spline", "wendland_c2", "wendland_c4"
   double smoothing_ratio = 1.0;
   double cutoff_ratio = 2.0;
-  double sigma_ratio = 1.0;     ///< LJ sigma_r/dx
-  double spacing = 0.0;         ///< dx_c, m
+  double sigma_ratio = 1.0;         ///< LJ sigma_r/dx
+  double spacing = 0.0;             ///< dx_c, m
   double sigma_per_strength = 0.0;  ///< C: sigma / strength at dx_c
   double spacing_exponent = 0.0;
   // What was measured (for the record; not needed to apply the relation).
@@ -26,7 +26,7 @@ struct CalibrationRelation {
   std::vector<double> radii, pressures;  ///< drop radius, m, and interior pressure, Pa
   double laplace_rel_error = 0.0;        ///< worst |dp - sigma k|/(sigma k) over the radii
   double period_rel_error = -1.0;        ///< mode-2 period vs Rayleigh (-1: not measured)
-  double contact_angle_deg = -1.0;       ///< static contact angle at the calibrated adhesion (-1: not measured)
+  double contact_angle_deg = -1.0;  ///< static contact angle at the calibrated adhesion (-1: not measured)
   double adhesion = 0.0;
 
   /// C at spacing dx.

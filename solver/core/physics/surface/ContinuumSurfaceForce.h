@@ -18,9 +18,9 @@
 //   a drop has w ~ 1 and the second none). This is Morris 2000's "reliable normal" filter (Eqs. 20-22)
 //   made continuous: with a hard |g| h > 0.1 or 0.2 cut the second row flickered in and out, its
 //   tilted normals gave kappa h ~ 1 and the drop blew up within 20 us; a ramp starting at 0.4 still
-//   let the 2D mode-2 drop (real viscosity) eject particles after a period, 0.45-0.6 all passed. Divergence renormalised as in Adami, Hu & Adams (2010) Eq. 20
-//   (a linear field gets its exact divergence), with the tangential part only (n_hat has no normal
-//   gradient, and a one-row band is flat along the normal):
+//   let the 2D mode-2 drop (real viscosity) eject particles after a period, 0.45-0.6 all passed. Divergence
+//   renormalised as in Adami, Hu & Adams (2010) Eq. 20 (a linear field gets its exact divergence), with the
+//   tangential part only (n_hat has no normal gradient, and a one-row band is flat along the normal):
 //     kappa_i = (D - 1) sum_j w_j V_j (n_j - n_i).grad_i W_ij / sum_j w_j V_j [P_i x_ji].[P_i grad_i W_ij],
 //   P_i = I - n_i n_i^T: exactly (D - 1)/R on a circle/sphere of radius R. A particle whose
 //   denominator is below a quarter of the flat row's (too few surface neighbours) has no kappa.
@@ -56,14 +56,20 @@ class ContinuumSurfaceForce final : public PhysicsModel<D, K> {
   static constexpr double kMinDenominator = 0.25;
 
   explicit ContinuumSurfaceForce(const Case& c)
-      : sigma_(c.material.surface_tension), adhesion_(c.substrate.adhesion), coef_(c.time.capillary_coefficient),
-        rho0_(c.material.density), h_(c.smoothingLength()), offset_(0.5 * c.numerics.spacing) {
+      : sigma_(c.material.surface_tension),
+        adhesion_(c.substrate.adhesion),
+        coef_(c.time.capillary_coefficient),
+        rho0_(c.material.density),
+        h_(c.smoothingLength()),
+        offset_(0.5 * c.numerics.spacing) {
     if (!(sigma_ > 0))
-      throw CaseError(c.source_file, 0, "material.surface_tension", "surface_tension = \"csf\" needs sigma > 0");
+      throw CaseError(c.source_file, 0, "material.surface_tension",
+                      "surface_tension = \"csf\" needs sigma > 0");
     if (c.numerics.density != DensityModel::Continuity)
-      throw CaseError(c.source_file, 0, "numerics.density",
-                      "surface_tension = \"csf\" needs numerics.density = \"continuity\" (with summation density "
-                      "the free-surface clamp leaves the outer rows without pressure)");
+      throw CaseError(
+          c.source_file, 0, "numerics.density",
+          "surface_tension = \"csf\" needs numerics.density = \"continuity\" (with summation density "
+          "the free-surface clamp leaves the outer rows without pressure)");
     flatSurfaceReference(K(h_), c.numerics.spacing);
   }
 
@@ -155,11 +161,11 @@ class ContinuumSurfaceForce final : public PhysicsModel<D, K> {
   }
 
   double sigma_, adhesion_, coef_, rho0_, h_;
-  double offset_;                   ///< dx/2: from the surface row to the surface the particles fill
+  double offset_;  ///< dx/2: from the surface row to the surface the particles fill
   double g_flat_ = 0.0, den_flat_ = 0.0;
-  std::vector<Vec> g_, n_;          ///< colour gradient, outward unit normal (0 off the surface row)
-  std::vector<double> kappa_;       ///< curvature of the surface row, 1/m
-  std::vector<double> w_, wk_;      ///< surface-row weight in [0, 1]; the same where kappa_ is set, else 0
+  std::vector<Vec> g_, n_;      ///< colour gradient, outward unit normal (0 off the surface row)
+  std::vector<double> kappa_;   ///< curvature of the surface row, 1/m
+  std::vector<double> w_, wk_;  ///< surface-row weight in [0, 1]; the same where kappa_ is set, else 0
 };
 
 }  // namespace splat

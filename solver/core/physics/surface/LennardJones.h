@@ -1,6 +1,7 @@
 #pragma once
 // The study's Lennard-Jones surface tension, Eqs. 4-5: the potential field
-//   phi_i = sum_{j, r < r_c} 4 eps [(s_r/r)^12 - (s_r/r)^6],  s_r = lj_sigma_ratio dx, r_c = lj_cutoff_ratio h,
+//   phi_i = sum_{j, r < r_c} 4 eps [(s_r/r)^12 - (s_r/r)^6],  s_r = lj_sigma_ratio dx, r_c = lj_cutoff_ratio
+//   h,
 // and the force f_i = -grad phi_i, here in the symmetric (momentum-conserving) SPH form
 //   f_i = -sum_j (V_i phi_i + V_j phi_j) grad_i W_ij,  V = m/rho,  a_i = f_i/m_i.
 // Wall neighbours enter phi_i with the factor substrate.adhesion and take phi_j = phi_i.
@@ -24,8 +25,11 @@ class LennardJones final : public PhysicsModel<D, K> {
 
   explicit LennardJones(const Case& c)
       : sigma_r_(c.physics.lj_sigma_ratio * c.numerics.spacing),
-        cutoff_(c.physics.lj_cutoff_ratio * c.smoothingLength()), adhesion_(c.substrate.adhesion),
-        coef_(c.time.capillary_coefficient), rho0_(c.material.density), h_(c.smoothingLength()),
+        cutoff_(c.physics.lj_cutoff_ratio * c.smoothingLength()),
+        adhesion_(c.substrate.adhesion),
+        coef_(c.time.capillary_coefficient),
+        rho0_(c.material.density),
+        h_(c.smoothingLength()),
         st_(resolveSurfaceStrength(c, 0.0)) {}
 
   std::string name() const override { return "surface/lennard_jones"; }
@@ -59,7 +63,8 @@ class LennardJones final : public PhysicsModel<D, K> {
   }
 
   DtLimit dtLimit(const Context& ctx) const override {
-    if (!(st_.sigma > 0) || allFluidFrozen(ctx.particles)) return {"capillary", std::numeric_limits<double>::infinity()};
+    if (!(st_.sigma > 0) || allFluidFrozen(ctx.particles))
+      return {"capillary", std::numeric_limits<double>::infinity()};
     return {"capillary", capillaryDtLimit(coef_, rho0_, h_, st_.sigma)};
   }
 

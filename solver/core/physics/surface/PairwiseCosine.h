@@ -23,8 +23,11 @@ class PairwiseCosine final : public PhysicsModel<D, K> {
   using Vec = VecD<D>;
 
   explicit PairwiseCosine(const Case& c)
-      : range_(c.physics.lj_cutoff_ratio * c.smoothingLength()), adhesion_(c.substrate.adhesion),
-        coef_(c.time.capillary_coefficient), rho0_(c.material.density), h_(c.smoothingLength()) {
+      : range_(c.physics.lj_cutoff_ratio * c.smoothingLength()),
+        adhesion_(c.substrate.adhesion),
+        coef_(c.time.capillary_coefficient),
+        rho0_(c.material.density),
+        h_(c.smoothingLength()) {
     if (range_ > 2.0 * c.smoothingLength() * (1.0 + 1e-12))
       throw CaseError(c.source_file, 0, "physics.lj_cutoff_ratio",
                       "the pair force range must lie within the kernel support (at most 2)");
@@ -59,7 +62,8 @@ class PairwiseCosine final : public PhysicsModel<D, K> {
   }
 
   DtLimit dtLimit(const Context& ctx) const override {
-    if (!(st_.sigma > 0) || allFluidFrozen(ctx.particles)) return {"capillary", std::numeric_limits<double>::infinity()};
+    if (!(st_.sigma > 0) || allFluidFrozen(ctx.particles))
+      return {"capillary", std::numeric_limits<double>::infinity()};
     return {"capillary", capillaryDtLimit(coef_, rho0_, h_, st_.sigma)};
   }
 

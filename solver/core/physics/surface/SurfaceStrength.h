@@ -18,9 +18,9 @@
 namespace splat {
 
 struct SurfaceStrength {
-  double strength = 0.0;   ///< s (N in 3D, N/m in 2D) or epsilon (J, J/m in 2D)
-  double sigma = 0.0;      ///< the surface tension it gives, N/m (0: unknown)
-  std::string source;      ///< "calibration file ...", "continuum estimate", "direct"
+  double strength = 0.0;  ///< s (N in 3D, N/m in 2D) or epsilon (J, J/m in 2D)
+  double sigma = 0.0;     ///< the surface tension it gives, N/m (0: unknown)
+  std::string source;     ///< "calibration file ...", "continuum estimate", "direct"
 };
 
 /// True when no fluid particle moves (the capillary limit is then moot).
@@ -48,9 +48,12 @@ inline double estimatedSigma(const Case& c, double strength) {
     case SurfaceTensionModel::PairwiseCosine:
       return strength *
              cosineContinuumSigma(c.dimension, c.physics.lj_cutoff_ratio * c.smoothingLength(), dx);
-    case SurfaceTensionModel::Csf: return strength;
-    case SurfaceTensionModel::LennardJones: return strength / std::pow(dx, c.dimension - 1);
-    case SurfaceTensionModel::None: break;
+    case SurfaceTensionModel::Csf:
+      return strength;
+    case SurfaceTensionModel::LennardJones:
+      return strength / std::pow(dx, c.dimension - 1);
+    case SurfaceTensionModel::None:
+      break;
   }
   return 0.0;
 }
@@ -60,10 +63,13 @@ inline double estimatedSigma(const Case& c, double strength) {
 /// (a force), D - 1 for the LJ energy; 0 for CSF (its strength is sigma at every spacing).
 inline double strengthSpacingExponent(SurfaceTensionModel m, int dimension) {
   switch (m) {
-    case SurfaceTensionModel::PairwiseCosine: return dimension - 2.0;
-    case SurfaceTensionModel::LennardJones: return dimension - 1.0;
+    case SurfaceTensionModel::PairwiseCosine:
+      return dimension - 2.0;
+    case SurfaceTensionModel::LennardJones:
+      return dimension - 1.0;
     case SurfaceTensionModel::Csf:
-    case SurfaceTensionModel::None: break;
+    case SurfaceTensionModel::None:
+      break;
   }
   return 0.0;
 }
@@ -79,7 +85,8 @@ inline SurfaceStrength resolveSurfaceStrength(const Case& c, double continuum_C)
   }
   if (c.physics.lj_epsilon_source == LjEpsilonSource::Direct) {
     if (!(c.physics.lj_epsilon > 0))
-      throw CaseError(c.source_file, 0, "physics.lj_epsilon", "must be > 0 when lj_epsilon_source = \"direct\"");
+      throw CaseError(c.source_file, 0, "physics.lj_epsilon",
+                      "must be > 0 when lj_epsilon_source = \"direct\"");
     return {c.physics.lj_epsilon, C > 0 ? C * c.physics.lj_epsilon : 0.0, "direct"};
   }
   if (!(C > 0))
