@@ -14,6 +14,7 @@
 // Bodies write only to particle i (gather form), so the result does not depend on the schedule
 // or the thread count. A GPU or distributed back end replaces this class, not the bodies.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -38,6 +39,20 @@ double maxOverParticles(long first, long last, F&& f, double init = 0.0) {
 #pragma omp parallel for schedule(static) reduction(max : m)
   for (long i = first; i < last; ++i) m = std::max(m, f(static_cast<std::size_t>(i)));
   return m;
+}
+/// Several maxima in one pass: f(i) returns std::array<double, N>; each component's largest value
+/// (or 0 if none is larger).
+template <int N, class F>
+std::array<double, N> maxesOverParticles(long first, long last, F&& f) {
+  double m[N] = {};
+#pragma omp parallel for schedule(static) reduction(max : m[:N])
+  for (long i = first; i < last; ++i) {
+    const std::array<double, N> v = f(static_cast<std::size_t>(i));
+    for (int c = 0; c < N; ++c) m[c] = std::max(m[c], v[c]);
+  }
+  std::array<double, N> out;
+  for (int c = 0; c < N; ++c) out[c] = m[c];
+  return out;
 }
 /// The sum of f(i) over [first, last).
 template <class F>

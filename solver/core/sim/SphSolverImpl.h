@@ -125,9 +125,12 @@ void SphSolver<D, K>::evaluate(double half_dt) {
   const long nf = static_cast<long>(ps_.fluidCount());
   pair_evaluations_ += search_.pairCount(0, nf);
   // Maxima for the next dt and a blow-up check.
-  const double mumax = maxOverParticles(0, nf, [&](std::size_t i) { return ps_.mu[i]; });
-  max_speed_ = std::sqrt(maxOverParticles(0, nf, [&](std::size_t i) { return ps_.v[i].squaredNorm(); }));
-  max_accel_ = std::sqrt(maxOverParticles(0, nf, [&](std::size_t i) { return ps_.a[i].squaredNorm(); }));
+  const auto m = maxesOverParticles<3>(0, nf, [&](std::size_t i) {
+    return std::array<double, 3>{ps_.v[i].squaredNorm(), ps_.a[i].squaredNorm(), ps_.mu[i]};
+  });
+  max_speed_ = std::sqrt(m[0]);
+  max_accel_ = std::sqrt(m[1]);
+  const double mumax = m[2];
   max_nu_ = case_.numerics.viscosity == ViscosityModel::None ? 0.0 : mumax / eos_.rho0();
   StabilityGuard::checkFields(ps_, steps_);
 }
