@@ -6,6 +6,8 @@
 #include <memory>
 #include <ostream>
 #include <stdexcept>
+#include <cstdint>
+#include <random>
 #include <string>
 
 #include "common/Error.h"
@@ -95,24 +97,32 @@ void advance(Simulation& sim, double t) {
   }
 }
 
-}  // namespace
-
-double rayleighOmega(int dimension, int n, double sigma, double rho, double radius) {
-  const double k = dimension == 2 ? n * (n * n - 1.0) : n * (n - 1.0) * (n + 2.0);
-  return std::sqrt(k * sigma / (rho * radius * radius * radius));
+/// Fixed-seed random velocities of amplitude a per component (frame axes; 2D: y = 0), portable
+/// (std::mt19937 is specified bit for bit; the distributions are not).
+std::vector<double> randomVelocities(std::size_t n, int dimension, double a, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<double> v(3 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      if (dimension == 2 && k == 1) continue;
+      v[3 * i + k] = a * (2.0 * static_cast<double>(rng()) / 4294967295.0 - 1.0);  // uniform in [-a, a]
+    }
+  return v;
 }
 
-LaplaceSample measureStaticDrop(const Case& base, double radius, double strength, const CalibrationSettings& s) {
-  Case c = dropCase(base, radius, strength, s);
-  c.material.viscosity *= s.settle_viscosity_factor;
-  const double tc = capillaryTime(c, radius, std::max(estimatedSigma(c, strength), 1e-6));
+/// One static drop: the time-averaged interior mechanical pressure (and its EOS part) of realisation k.
+LaplaceSample staticDropRun(const Case& c, double tc, const CalibrationSettings& s, int k) {
   LaplaceSample out;
   const std::unique_ptr<Simulation> sim = makeSimulation(c);
   const std::size_t n_fluid = sim->fluidSample().size();
   out.radius = equivalentRadius(c.dimension, n_fluid, c.numerics.spacing, c.droplet.lattice);
+  if (k > 0)
+    sim->setFluidMotion(
+        randomVelocities(n_fluid, c.dimension, s.perturbation * s.sound_speed, static_cast<unsigned>(k)),
+        c.material.viscosity);
   advance(*sim, s.settle_times * tc);
   const double t_end = (s.settle_times + s.average_times) * tc;
-  double sw = 0, sp = 0, sp2 = 0;
+  double sw = 0, sp = 0, sp2 = 0, se = 0;
   // Mechanical pressure = EOS pressure + the pairwise-cosine force's own virial (its field
   // PairVirialPressure, PairwiseCosine.h): the lattice pressure the pair force induces in the EOS
   // is cancelled by its virial, and what remains is the capillary jump. CSF and LJ: EOS pressure.
@@ -125,11 +135,12 @@ LaplaceSample measureStaticDrop(const Case& base, double radius, double strength
     const FluidSample fs = sim->fluidSample(fields);
     const std::vector<double>& eos = fs.fields[0];
     const auto ctr = centroid(fs);
-    double p = 0;
+    double p = 0, pe = 0;
     long n = 0;
     for (std::size_t i = 0; i < fs.size(); ++i)
       if (norm(offset(fs, i, ctr)) < 0.5 * out.radius) {
         p += eos[i] + (cosine ? fs.fields[1][i] : 0.0);
+        pe += eos[i];
         ++n;
       }
     if (n == 0) continue;
@@ -139,10 +150,46 @@ LaplaceSample measureStaticDrop(const Case& base, double radius, double strength
     sw += w;
     sp += w * p;
     sp2 += w * p * p;
+    se += w * pe / static_cast<double>(n);
   }
   out.pressure = sp / sw;
   out.spread = std::sqrt(std::max(0.0, sp2 / sw - out.pressure * out.pressure));
+  out.eos_pressure = se / sw;
   out.steps = sim->stepCount();
+  return out;
+}
+
+}  // namespace
+
+double rayleighOmega(int dimension, int n, double sigma, double rho, double radius) {
+  const double k = dimension == 2 ? n * (n * n - 1.0) : n * (n - 1.0) * (n + 2.0);
+  return std::sqrt(k * sigma / (rho * radius * radius * radius));
+}
+
+LaplaceSample measureStaticDrop(const Case& base, double radius, double strength, const CalibrationSettings& s) {
+  Case c = dropCase(base, radius, strength, s);
+  c.material.viscosity *= s.settle_viscosity_factor;
+  const double tc = capillaryTime(c, radius, std::max(estimatedSigma(c, strength), 1e-6));
+  const int runs = std::max(1, s.realisations);
+  LaplaceSample out;
+  double sum = 0, sum2 = 0, eos = 0;
+  long steps = 0;
+  for (int k = 0; k < runs; ++k) {
+    const LaplaceSample r = staticDropRun(c, tc, s, k);
+    if (k == 0) out = r;
+    out.realisation_pressures.push_back(r.pressure);
+    sum += r.pressure;
+    sum2 += r.pressure * r.pressure;
+    eos += r.eos_pressure;
+    steps += r.steps;
+  }
+  if (runs > 1) {
+    const double m = sum / runs;
+    out.pressure = m;
+    out.eos_pressure = eos / runs;
+    out.error = std::sqrt(std::max(0.0, (sum2 - runs * m * m) / (runs - 1)) / runs);
+  }
+  out.steps = steps;
   return out;
 }
 
@@ -313,7 +360,11 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
     const double x = 1.0 / smp.radius;
     sx += x, sy += smp.pressure, sxx += x * x, sxy += x * smp.pressure;
     log << "  static drop R = " << smp.radius * 1e6 << " um: interior p = " << smp.pressure << " Pa (+- "
-        << smp.spread << ")" << std::endl;
+        << smp.spread << ")";
+    if (smp.realisation_pressures.size() > 1)
+      log << ", standard error " << smp.error << " Pa over " << smp.realisation_pressures.size()
+          << " realisations";
+    log << std::endl;
   }
   const double n = static_cast<double>(res.laplace.size());
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);

@@ -30,6 +30,10 @@ struct CalibrationSettings {
   double settle_viscosity_factor = 10.0;  ///< extra viscosity that damps the static drops' shape modes
   double settle_times = 2.0;        ///< capillary times sqrt(rho R^3/sigma) before averaging ...
   double average_times = 2.0;       ///< ... and averaged over
+  /// Static drops: independent runs averaged (realisation 0 is the unperturbed lattice, k >= 1 start
+  /// with fixed-seed random velocities of amplitude `perturbation` x c0 per component, seed k).
+  int realisations = 1;
+  double perturbation = 1e-4;
   double amplitude = 0.05;          ///< mode-2 deformation amplitude / R
   double oscillation_periods = 1.6; ///< mode-2 run length after the kick, in Rayleigh periods
   double oscillation_radius_dx = 0; ///< 0: the largest Laplace radius
@@ -39,9 +43,12 @@ struct CalibrationSettings {
 
 struct LaplaceSample {
   double radius = 0.0;      ///< m (equivalent radius from the particle volume)
-  double pressure = 0.0;    ///< time-averaged interior pressure, Pa
-  double spread = 0.0;      ///< its standard deviation over the window, Pa
-  long steps = 0;
+  double pressure = 0.0;    ///< time-averaged interior (mechanical) pressure, mean over the realisations, Pa
+  double spread = 0.0;      ///< its standard deviation over the window (realisation 0), Pa
+  double error = 0.0;       ///< standard error of `pressure` over the realisations (0 for one), Pa
+  double eos_pressure = 0.0;  ///< the EOS part of `pressure` (pairwise cosine: the rest is its virial), Pa
+  std::vector<double> realisation_pressures;  ///< each realisation's time average, Pa
+  long steps = 0;           ///< steps of all realisations
 };
 
 struct CalibrationResult {

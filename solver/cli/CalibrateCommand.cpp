@@ -24,6 +24,9 @@ void addCalibrateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--radii", settings->radii_dx, "static drop radii in spacings (default 2D: 8 11 15; 3D: 5 6.5 8)");
   cmd->add_option("--sigma", settings->target_sigma, "target surface tension, N/m (default: material.surface_tension)");
   cmd->add_option("--sound-speed", settings->sound_speed, "c0 of the static drops, m/s")->check(CLI::PositiveNumber);
+  cmd->add_option("--realisations", settings->realisations,
+                  "static drops per radius, averaged (the first unperturbed, then fixed-seed perturbations)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--append", *append, "keep the file's relations for other models, dimensions and kernels");
   cmd->add_flag("!--no-oscillation", settings->oscillation, "skip the mode-2 oscillation");
   cmd->add_flag("!--no-contact-angle", settings->contact_angle, "skip the sessile drop");

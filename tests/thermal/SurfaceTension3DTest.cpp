@@ -2,18 +2,21 @@
 // Wendland C2 at h = 1.5 dx, YSZ at the study's 3D spacing dx = 3 um, with the shipped 3D relation of
 // cases/calibration/pairwise-cosine.toml (`splatsph calibrate`, static drops of 8, 10 and 12 spacings
 // at c0 = 30 m/s, command in docs/physics-models.md, "Calibration").
-//  - Laplace: a drop of 8.5 spacings (none of the fitted radii, nor the calibration's own check at 9)
-//    with the strength for sigma = 0.45 N/m must hold p_in - p0 = 2 sigma/R within 10 %; p is the
-//    mechanical pressure (EOS pressure plus the pair force's virial), p0 the relation's flat-interface
-//    value refitted from its radii and pressures (p = p0 + 2 sigma/R, least squares in 1/R).
-// Why the relation file and not calibrateSurfaceTension here: in 3D the fit needs drops of >= 8
-// spacings (at 5-7 spacings the interior r < R/2 lies within the 3 dx cut-off of the surface and the
-// time-averaged pressure scatters by 20-60 kPa against a 2 sigma/R of 40-60 kPa), and the
-// calibration of 8, 10, 12 costs ~300 s of CPU; this drop costs ~40 s (one thread).
-// Measured scatter (the lattice, not the time average, dominates it): fit residual 7.9 %; at sigma =
-// 0.45 N/m p_in - p0 against 2 sigma/R: -2.4 % at 8.5 dx (this test), -4.1 % at 9 dx (the
-// calibration's check), +11.4 % at 11 dx (outside 10 %: the bound holds inside the fitted range's
-// lower half, not everywhere). A round-off change of the strength moves the 8.5 dx result by ~0.6 %.
+//  - Laplace: a drop of 8.5 spacings (none of the fitted radii) with the strength for sigma = 0.45 N/m
+//    must hold p_in - p0 = 2 sigma/R within 13 %; p is the interior (r < R/2) mechanical pressure (EOS
+//    pressure plus the pair force's virial), averaged over 4-6 capillary times, p0 the relation's
+//    flat-interface value refitted from its radii and pressures (p = p0 + 2 sigma/R, least squares in 1/R).
+//  - The virial must cancel >= 85 % of the EOS pressure (a wrong or missing virial fails).
+// Why 13 % and 4-6 tc (measured, docs/validation.md "The pairwise Laplace tests"): the drop settles
+// into one of a few static lattice states, and round-off picks which: permuting the particles
+// (numerics.reorder_interval 50 / 37 / 0) gave -3.6 / -7.8 / -2.0 % (-3.4 / -8.0 % over 6-8 tc, so a
+// longer window does not help), while 0.8 x the calibrated strength gives -19.4 %. 13 % lies halfway
+// between the worst round-off result and that wrong strength. Over 2-4 tc (the old window) the
+// lattice still rings; at other radii the lattice residual stress differs (+11.4 % at 11 dx, once).
+// Averaging realisations (CalibrationSettings::realisations, as the 2D test does) would narrow the
+// round-off spread but costs a full drop each.
+// Why the relation file and not calibrateSurfaceTension here: the calibration of 8, 10, 12 costs
+// ~300 s of CPU. This drop: ~110 s of CPU on a loaded 2-core machine (one thread, 2,930 steps).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,38 +36,32 @@ Case calibrationCase3D() {
   return c;
 }
 
-TEST(SurfaceTension, LaplacePressureWithin10PercentAfterCalibration3D) {
+TEST(SurfaceTension, LaplacePressureWithin13PercentAfterCalibration3D) {
   const Case c = calibrationCase3D();
   const CalibrationRelation rel = findRelation(c, calibrationPath(c));
   ASSERT_EQ(rel.dimension, 3);
   ASSERT_GE(rel.radii.size(), 3u);
   ASSERT_EQ(rel.radii.size(), rel.pressures.size());
-  // Flat-interface pressure p0 at the calibration strength: least squares p = p0 + b/R.
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < rel.radii.size(); ++k) {
-    const double x = 1.0 / rel.radii[k];
-    sx += x, sy += rel.pressures[k], sxx += x * x, sxy += x * rel.pressures[k];
-  }
-  const double n = static_cast<double>(rel.radii.size());
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  const double p0 = (sy - slope * sx) / n;
+  const auto [p0, slope] = thermal::relationFit(rel);  // at the relation's strength
   std::printf("relation 3D: C = %.4g, fitted sigma %.3f N/m at strength %.4g, p0 = %.0f Pa\n",
               rel.sigmaPerStrengthAt(c.numerics.spacing), slope / 2.0, rel.strength, p0);
   EXPECT_NEAR(slope / 2.0 / rel.strength, rel.sigma_per_strength, 1e-6 * rel.sigma_per_strength);
 
-  CalibrationSettings s;  // the calibration's static-drop settings
+  CalibrationSettings s;  // the calibration's static-drop settings, settled longer
   s.target_sigma = 0.45;
   s.sound_speed = 30;
-  s.settle_times = 2;
+  s.settle_times = 4;
   s.average_times = 2;
   const double strength = s.target_sigma / rel.sigmaPerStrengthAt(c.numerics.spacing);
   const LaplaceSample drop = measureStaticDrop(c, 8.5 * c.numerics.spacing, strength, s);
   const double dp = drop.pressure - p0 * strength / rel.strength;
   const double want = 2.0 * s.target_sigma / drop.radius;
-  std::printf("Laplace 3D: R = %.2f um, p_in - p0 = %.0f Pa (+- %.0f over the window), 2 sigma/R = %.0f Pa, "
-              "error %.1f %%, %ld steps\n",
-              drop.radius * 1e6, dp, drop.spread, want, 100 * std::abs(dp - want) / want, drop.steps);
-  EXPECT_LT(std::abs(dp - want) / want, 0.10);
+  std::printf("Laplace 3D (pairwise): R = %.2f um, p_in = %.0f Pa (+- %.0f over the window, EOS part %.0f "
+              "Pa), p_in - p0 = %.0f Pa, 2 sigma/R = %.0f Pa, error %+.1f %%, %ld steps\n",
+              drop.radius * 1e6, drop.pressure, drop.spread, drop.eos_pressure, dp, want,
+              100 * (dp - want) / want, drop.steps);
+  EXPECT_LT(std::abs(dp - want) / want, 0.13);
+  EXPECT_LT(std::abs(drop.pressure), 0.15 * drop.eos_pressure);
 }
 
 }  // namespace

@@ -3,10 +3,12 @@
 // fixed so that only heat moves), exact solutions, and running a solver to a time.
 #include <cmath>
 #include <functional>
+#include <utility>
 
 #include "case/Case.h"
 #include "case/CaseReader.h"
 #include "kernel/CubicSpline.h"
+#include "physics/surface/CalibrationFile.h"
 #include "scene/SceneBuilder.h"
 #include "sim/SphSolver.h"
 
@@ -44,6 +46,19 @@ inline Case surfaceDropCase(SurfaceTensionModel model, int dimension, double dx)
   c.numerics.smoothing_ratio = 1.5;
   c.numerics.spacing = dx;
   return c;
+}
+
+/// The least-squares line p = p0 + b/R through a calibration relation's radii and pressures (at its
+/// own strength): {p0, b}; p0 is the flat-interface pressure.
+inline std::pair<double, double> relationFit(const CalibrationRelation& rel) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < rel.radii.size(); ++k) {
+    const double x = 1.0 / rel.radii[k];
+    sx += x, sy += rel.pressures[k], sxx += x * x, sxy += x * rel.pressures[k];
+  }
+  const double n = static_cast<double>(rel.radii.size());
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return {(sy - slope * sx) / n, slope};
 }
 
 /// The case's scene with every fluid particle frozen, solved periodically over x in [-W/2, W/2).
