@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <ostream>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -72,12 +74,16 @@ std::array<double, 3> offset(const FluidSample& s, std::size_t i, const std::arr
   for (int a = 0; a < 3; ++a) d[a] = s.positions[3 * i + a] - c[a];
   return d;
 }
-inline double norm(const std::array<double, 3>& d) { return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]); }
+inline double norm(const std::array<double, 3>& d) {
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
 
 /// Radius of the disk/sphere with the fluid's particle volume N V, V = dx^D on the square lattice,
 /// (sqrt 3/2) dx^2 hexagonal (2D), dx^3/sqrt 2 face-centred cubic (3D), as SceneBuilder places them.
 double equivalentRadius(int D, std::size_t n, double dx, Lattice lattice) {
-  const double V = std::pow(dx, D) * (lattice == Lattice::Square ? 1.0 : (D == 2 ? std::sqrt(3.0) / 2.0 : 1.0 / std::sqrt(2.0)));
+  const double V =
+      std::pow(dx, D) *
+      (lattice == Lattice::Square ? 1.0 : (D == 2 ? std::sqrt(3.0) / 2.0 : 1.0 / std::sqrt(2.0)));
   const double vol = static_cast<double>(n) * V;
   return D == 2 ? std::sqrt(vol / kPi) : std::cbrt(3.0 * vol / (4.0 * kPi));
 }
@@ -95,24 +101,32 @@ void advance(Simulation& sim, double t) {
   }
 }
 
-}  // namespace
-
-double rayleighOmega(int dimension, int n, double sigma, double rho, double radius) {
-  const double k = dimension == 2 ? n * (n * n - 1.0) : n * (n - 1.0) * (n + 2.0);
-  return std::sqrt(k * sigma / (rho * radius * radius * radius));
+/// Fixed-seed random velocities of amplitude a per component (frame axes; 2D: y = 0), portable
+/// (std::mt19937 is specified bit for bit; the distributions are not).
+std::vector<double> randomVelocities(std::size_t n, int dimension, double a, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<double> v(3 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      if (dimension == 2 && k == 1) continue;
+      v[3 * i + k] = a * (2.0 * static_cast<double>(rng()) / 4294967295.0 - 1.0);  // uniform in [-a, a]
+    }
+  return v;
 }
 
-LaplaceSample measureStaticDrop(const Case& base, double radius, double strength, const CalibrationSettings& s) {
-  Case c = dropCase(base, radius, strength, s);
-  c.material.viscosity *= s.settle_viscosity_factor;
-  const double tc = capillaryTime(c, radius, std::max(estimatedSigma(c, strength), 1e-6));
+/// One static drop: the time-averaged interior mechanical pressure (and its EOS part) of realisation k.
+LaplaceSample staticDropRun(const Case& c, double tc, const CalibrationSettings& s, int k) {
   LaplaceSample out;
   const std::unique_ptr<Simulation> sim = makeSimulation(c);
   const std::size_t n_fluid = sim->fluidSample().size();
   out.radius = equivalentRadius(c.dimension, n_fluid, c.numerics.spacing, c.droplet.lattice);
+  if (k > 0)
+    sim->setFluidMotion(
+        randomVelocities(n_fluid, c.dimension, s.perturbation * s.sound_speed, static_cast<unsigned>(k)),
+        c.material.viscosity);
   advance(*sim, s.settle_times * tc);
   const double t_end = (s.settle_times + s.average_times) * tc;
-  double sw = 0, sp = 0, sp2 = 0;
+  double sw = 0, sp = 0, sp2 = 0, se = 0;
   // Mechanical pressure = EOS pressure + the pairwise-cosine force's own virial (its field
   // PairVirialPressure, PairwiseCosine.h): the lattice pressure the pair force induces in the EOS
   // is cancelled by its virial, and what remains is the capillary jump. CSF and LJ: EOS pressure.
@@ -125,11 +139,12 @@ LaplaceSample measureStaticDrop(const Case& base, double radius, double strength
     const FluidSample fs = sim->fluidSample(fields);
     const std::vector<double>& eos = fs.fields[0];
     const auto ctr = centroid(fs);
-    double p = 0;
+    double p = 0, pe = 0;
     long n = 0;
     for (std::size_t i = 0; i < fs.size(); ++i)
       if (norm(offset(fs, i, ctr)) < 0.5 * out.radius) {
         p += eos[i] + (cosine ? fs.fields[1][i] : 0.0);
+        pe += eos[i];
         ++n;
       }
     if (n == 0) continue;
@@ -139,10 +154,47 @@ LaplaceSample measureStaticDrop(const Case& base, double radius, double strength
     sw += w;
     sp += w * p;
     sp2 += w * p * p;
+    se += w * pe / static_cast<double>(n);
   }
   out.pressure = sp / sw;
   out.spread = std::sqrt(std::max(0.0, sp2 / sw - out.pressure * out.pressure));
+  out.eos_pressure = se / sw;
   out.steps = sim->stepCount();
+  return out;
+}
+
+}  // namespace
+
+double rayleighOmega(int dimension, int n, double sigma, double rho, double radius) {
+  const double k = dimension == 2 ? n * (n * n - 1.0) : n * (n - 1.0) * (n + 2.0);
+  return std::sqrt(k * sigma / (rho * radius * radius * radius));
+}
+
+LaplaceSample measureStaticDrop(const Case& base, double radius, double strength,
+                                const CalibrationSettings& s) {
+  Case c = dropCase(base, radius, strength, s);
+  c.material.viscosity *= s.settle_viscosity_factor;
+  const double tc = capillaryTime(c, radius, std::max(estimatedSigma(c, strength), 1e-6));
+  const int runs = std::max(1, s.realisations);
+  LaplaceSample out;
+  double sum = 0, sum2 = 0, eos = 0;
+  long steps = 0;
+  for (int k = 0; k < runs; ++k) {
+    const LaplaceSample r = staticDropRun(c, tc, s, k);
+    if (k == 0) out = r;
+    out.realisation_pressures.push_back(r.pressure);
+    sum += r.pressure;
+    sum2 += r.pressure * r.pressure;
+    eos += r.eos_pressure;
+    steps += r.steps;
+  }
+  if (runs > 1) {
+    const double m = sum / runs;
+    out.pressure = m;
+    out.eos_pressure = eos / runs;
+    out.error = std::sqrt(std::max(0.0, (sum2 - runs * m * m) / (runs - 1)) / runs);
+  }
+  out.steps = steps;
   return out;
 }
 
@@ -212,8 +264,7 @@ ModeTwoResult measureModeTwo(const Case& base, double radius, double strength, c
   int state = 0;
   double last_zero = t0;
   for (std::size_t k = 1; k < qs.size(); ++k) {
-    if (qs[k - 1] * qs[k] < 0)
-      last_zero = ts[k - 1] + (ts[k] - ts[k - 1]) * qs[k - 1] / (qs[k - 1] - qs[k]);
+    if (qs[k - 1] * qs[k] < 0) last_zero = ts[k - 1] + (ts[k] - ts[k - 1]) * qs[k - 1] / (qs[k - 1] - qs[k]);
     const int now = qs[k] > 0.3 * amp ? 1 : (qs[k] < -0.3 * amp ? -1 : 0);
     if (now != 0 && now != state) {
       if (state != 0) cross.push_back(last_zero);
@@ -228,7 +279,8 @@ ModeTwoResult measureModeTwo(const Case& base, double radius, double strength, c
   // The crossings at T/2, T, 3T/2 (the first one is t0 itself and is not recorded).
   if (cross.size() >= 2)
     out.period = 2.0 * (cross.back() - cross.front()) / static_cast<double>(cross.size() - 1);
-  else if (cross.size() == 1) out.period = 2.0 * (cross.front() - t0);
+  else if (cross.size() == 1)
+    out.period = 2.0 * (cross.front() - t0);
   return out;
 }
 
@@ -274,11 +326,13 @@ double measureContactAngle(const Case& base, double radius, double strength, con
   return angle;
 }
 
-CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSettings& settings, std::ostream& log) {
+CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSettings& settings,
+                                          std::ostream& log) {
   CalibrationSettings s = settings;
   const int D = base.dimension;
   const double dx = base.numerics.spacing;
-  if (s.radii_dx.empty()) s.radii_dx = D == 2 ? std::vector<double>{8, 11, 15} : std::vector<double>{5, 6.5, 8};
+  if (s.radii_dx.empty())
+    s.radii_dx = D == 2 ? std::vector<double>{8, 11, 15} : std::vector<double>{5, 6.5, 8};
   if (!(s.target_sigma > 0)) s.target_sigma = base.material.surface_tension;
   if (!(s.target_sigma > 0))
     throw CaseError(base.source_file, 0, "material.surface_tension", "calibration needs a target sigma > 0");
@@ -299,9 +353,9 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
   r.spacing = dx;
   r.spacing_exponent = strengthSpacingExponent(model, D);
   r.strength = trial;
-  log << "calibrating " << r.model << " in " << D << "D, kernel " << r.kernel << ", h/dx " << r.smoothing_ratio
-      << ", cut-off " << r.cutoff_ratio << " h, dx " << dx * 1e6 << " um, c0 " << s.sound_speed
-      << " m/s, trial strength " << trial << "\n";
+  log << "calibrating " << r.model << " in " << D << "D, kernel " << r.kernel << ", h/dx "
+      << r.smoothing_ratio << ", cut-off " << r.cutoff_ratio << " h, dx " << dx * 1e6 << " um, c0 "
+      << s.sound_speed << " m/s, trial strength " << trial << "\n";
 
   // 1. Laplace pressure at the trial strength; least squares p = p0 + b/R.
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -313,7 +367,11 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
     const double x = 1.0 / smp.radius;
     sx += x, sy += smp.pressure, sxx += x * x, sxy += x * smp.pressure;
     log << "  static drop R = " << smp.radius * 1e6 << " um: interior p = " << smp.pressure << " Pa (+- "
-        << smp.spread << ")" << std::endl;
+        << smp.spread << ")";
+    if (smp.realisation_pressures.size() > 1)
+      log << ", standard error " << smp.error << " Pa over " << smp.realisation_pressures.size()
+          << " realisations";
+    log << std::endl;
   }
   const double n = static_cast<double>(res.laplace.size());
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
@@ -338,9 +396,10 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
   const LaplaceSample chk = measureStaticDrop(probe, r_check, s_target, s);
   const double want = k * s.target_sigma / chk.radius;
   const double chk_err = std::abs(chk.pressure - res.p0 * s_target / trial - want) / want;
-  log << "  check at sigma = " << s.target_sigma << " N/m (strength " << s_target << "), R = " << chk.radius * 1e6
-      << " um: p - p0 = " << chk.pressure - res.p0 * s_target / trial << " Pa vs " << (D == 2 ? "sigma/R" : "2 sigma/R")
-      << " = " << want << " Pa (" << 100 * chk_err << " %)\n";
+  log << "  check at sigma = " << s.target_sigma << " N/m (strength " << s_target
+      << "), R = " << chk.radius * 1e6 << " um: p - p0 = " << chk.pressure - res.p0 * s_target / trial
+      << " Pa vs " << (D == 2 ? "sigma/R" : "2 sigma/R") << " = " << want << " Pa (" << 100 * chk_err
+      << " %)\n";
   r.laplace_rel_error = std::max(worst, chk_err);
 
   // 2. Mode-2 period at the target sigma.
@@ -350,8 +409,8 @@ CalibrationResult calibrateSurfaceTension(const Case& base, const CalibrationSet
     res.period = m2.period;
     res.rayleigh_period = m2.rayleigh_period;
     if (res.period > 0) r.period_rel_error = std::abs(res.period - res.rayleigh_period) / res.rayleigh_period;
-    log << "  mode 2 period " << res.period * 1e6 << " us vs Rayleigh " << res.rayleigh_period * 1e6 << " us ("
-        << 100 * r.period_rel_error << " %)\n";
+    log << "  mode 2 period " << res.period * 1e6 << " us vs Rayleigh " << res.rayleigh_period * 1e6
+        << " us (" << 100 * r.period_rel_error << " %)\n";
   }
 
   // 3. Static contact angle from the case's adhesion.

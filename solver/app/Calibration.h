@@ -24,36 +24,44 @@
 namespace splat {
 
 struct CalibrationSettings {
-  std::vector<double> radii_dx;     ///< drop radii in spacings (empty: 8, 11, 15 in 2D; 5, 6.5, 8 in 3D)
-  double target_sigma = 0.0;        ///< N/m (0: material.surface_tension)
-  double sound_speed = 30.0;        ///< c0 of the static runs, m/s (20-60 m/s; docs/physics-models.md)
+  std::vector<double> radii_dx;  ///< drop radii in spacings (empty: 8, 11, 15 in 2D; 5, 6.5, 8 in 3D)
+  double target_sigma = 0.0;     ///< N/m (0: material.surface_tension)
+  double sound_speed = 30.0;     ///< c0 of the static runs, m/s (20-60 m/s; docs/physics-models.md)
   double settle_viscosity_factor = 10.0;  ///< extra viscosity that damps the static drops' shape modes
-  double settle_times = 2.0;        ///< capillary times sqrt(rho R^3/sigma) before averaging ...
-  double average_times = 2.0;       ///< ... and averaged over
-  double amplitude = 0.05;          ///< mode-2 deformation amplitude / R
-  double oscillation_periods = 1.6; ///< mode-2 run length after the kick, in Rayleigh periods
-  double oscillation_radius_dx = 0; ///< 0: the largest Laplace radius
+  double settle_times = 2.0;              ///< capillary times sqrt(rho R^3/sigma) before averaging ...
+  double average_times = 2.0;             ///< ... and averaged over
+  /// Static drops: independent runs averaged (realisation 0 is the unperturbed lattice, k >= 1 start
+  /// with fixed-seed random velocities of amplitude `perturbation` x c0 per component, seed k).
+  int realisations = 1;
+  double perturbation = 1e-4;
+  double amplitude = 0.05;           ///< mode-2 deformation amplitude / R
+  double oscillation_periods = 1.6;  ///< mode-2 run length after the kick, in Rayleigh periods
+  double oscillation_radius_dx = 0;  ///< 0: the largest Laplace radius
   bool oscillation = true;
   bool contact_angle = true;
 };
 
 struct LaplaceSample {
-  double radius = 0.0;      ///< m (equivalent radius from the particle volume)
-  double pressure = 0.0;    ///< time-averaged interior pressure, Pa
-  double spread = 0.0;      ///< its standard deviation over the window, Pa
-  long steps = 0;
+  double radius = 0.0;    ///< m (equivalent radius from the particle volume)
+  double pressure = 0.0;  ///< time-averaged interior (mechanical) pressure, mean over the realisations, Pa
+  double spread = 0.0;    ///< its standard deviation over the window (realisation 0), Pa
+  double error = 0.0;     ///< standard error of `pressure` over the realisations (0 for one), Pa
+  double eos_pressure = 0.0;  ///< the EOS part of `pressure` (pairwise cosine: the rest is its virial), Pa
+  std::vector<double> realisation_pressures;  ///< each realisation's time average, Pa
+  long steps = 0;                             ///< steps of all realisations
 };
 
 struct CalibrationResult {
-  CalibrationRelation relation;       ///< what the file holds
-  std::vector<LaplaceSample> laplace; ///< at the trial strength
-  double p0 = 0.0;                    ///< intercept of the fit, Pa
+  CalibrationRelation relation;                ///< what the file holds
+  std::vector<LaplaceSample> laplace;          ///< at the trial strength
+  double p0 = 0.0;                             ///< intercept of the fit, Pa
   double period = 0.0, rayleigh_period = 0.0;  ///< mode 2, s
   double contact_angle_deg = -1.0;
 };
 
 /// The interior pressure of a free static drop of radius R (m) with pair strength s, time-averaged.
-LaplaceSample measureStaticDrop(const Case& base, double radius, double strength, const CalibrationSettings& s);
+LaplaceSample measureStaticDrop(const Case& base, double radius, double strength,
+                                const CalibrationSettings& s);
 struct ModeTwoResult {
   double radius = 0.0;           ///< equivalent radius, m
   double period = 0.0;           ///< measured (0: fewer than two extrema), s
