@@ -3,15 +3,16 @@
 // cases/calibration/pairwise-cosine.toml (`splatsph calibrate`, static drops of 8, 10 and 12 spacings
 // at c0 = 30 m/s, command in docs/physics-models.md, "Calibration").
 //  - Laplace: a drop of 8.5 spacings (none of the fitted radii) with the strength for sigma = 0.45 N/m
-//    must hold p_in - p0 = 2 sigma/R within 13 %; p is the interior (r < R/2) mechanical pressure (EOS
+//    must hold p_in - p0 = 2 sigma/R within 10 %; p is the interior (r < R/2) mechanical pressure (EOS
 //    pressure plus the pair force's virial), averaged over 4-6 capillary times, p0 the relation's
 //    flat-interface value refitted from its radii and pressures (p = p0 + 2 sigma/R, least squares in 1/R).
 //  - The virial must cancel >= 85 % of the EOS pressure (a wrong or missing virial fails).
-// Why 13 % and 4-6 tc (measured, docs/validation.md "The pairwise Laplace tests"): the drop settles
-// into one of a few static lattice states, and round-off picks which: permuting the particles
+// Why 4-6 tc (measured, docs/validation.md "The pairwise Laplace tests"): the drop settles into one of
+// a few static lattice states, and round-off picks which: permuting the particles
 // (numerics.reorder_interval 50 / 37 / 0) gave -3.6 / -7.8 / -2.0 % (-3.4 / -8.0 % over 6-8 tc, so a
-// longer window does not help), while 0.8 x the calibrated strength gives -19.4 %. 13 % lies halfway
-// between the worst round-off result and that wrong strength. Over 2-4 tc (the old window) the
+// longer window does not help), the canonical neighbour order -5.5 %, while 0.8 x the calibrated
+// strength gives -19.4 %. The bound stays the 10 % the test has always had: the worst round-off
+// state (-8.0 %) is inside it with 2 points of margin, which is thin. Over 2-4 tc (the old window) the
 // lattice still rings; at other radii the lattice residual stress differs (+11.4 % at 11 dx, once).
 // Averaging realisations (CalibrationSettings::realisations, as the 2D test does) would narrow the
 // round-off spread but costs a full drop each.
@@ -36,7 +37,7 @@ Case calibrationCase3D() {
   return c;
 }
 
-TEST(SurfaceTension, LaplacePressureWithin13PercentAfterCalibration3D) {
+TEST(SurfaceTension, LaplacePressureWithin10PercentAfterCalibration3D) {
   const Case c = calibrationCase3D();
   const CalibrationRelation rel = findRelation(c, calibrationPath(c));
   ASSERT_EQ(rel.dimension, 3);
@@ -61,7 +62,7 @@ TEST(SurfaceTension, LaplacePressureWithin13PercentAfterCalibration3D) {
       "Pa), p_in - p0 = %.0f Pa, 2 sigma/R = %.0f Pa, error %+.1f %%, %ld steps\n",
       drop.radius * 1e6, drop.pressure, drop.spread, drop.eos_pressure, dp, want, 100 * (dp - want) / want,
       drop.steps);
-  EXPECT_LT(std::abs(dp - want) / want, 0.13);
+  EXPECT_LT(std::abs(dp - want) / want, 0.10);
   EXPECT_LT(std::abs(drop.pressure), 0.15 * drop.eos_pressure);
 }
 
