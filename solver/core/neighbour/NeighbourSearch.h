@@ -32,13 +32,7 @@ class NeighbourSearch {
   void sortIntoCells(const ParticleSet<D>& ps) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
-    Vec lo = Vec::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (long i = 0; i < n; ++i) {
-      lo = lo.cwiseMin(ps.x[i]);
-      hi = hi.cwiseMax(ps.x[i]);
-    }
-    if (n == 0) lo = hi = Vec::Zero();
-    grid_.fit(lo, hi);
+    fitToParticles(grid_, ps);
     cell_.resize(n);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(grid_.cellOf(ps.x[i]));
@@ -144,13 +138,7 @@ class NeighbourSearch {
     for (int a = 0; a < D; ++a)
       if (grid_.periodic(a)) g.setPeriodic(a, grid_.periodLow(a), grid_.periodLow(a) + grid_.periodLength(a));
     const long n = static_cast<long>(ps.size()), nf = static_cast<long>(ps.fluidCount());
-    Vec lo = Vec::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (long i = 0; i < n; ++i) {
-      lo = lo.cwiseMin(ps.x[i]);
-      hi = hi.cwiseMax(ps.x[i]);
-    }
-    if (n == 0) lo = hi = Vec::Zero();
-    g.fit(lo, hi);
+    fitToParticles(g, ps);
     std::vector<std::uint32_t> cell(n), order;
     order.reserve(n);
     for (long i = 0; i < n; ++i) cell[i] = static_cast<std::uint32_t>(g.cellOf(ps.x[i]));
@@ -167,6 +155,16 @@ class NeighbourSearch {
   }
 
  private:
+  /// Fits a grid over the particles' bounding box (the origin of cell indices).
+  static void fitToParticles(CellGrid<D>& g, const ParticleSet<D>& ps) {
+    Vec lo = Vec::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      lo = lo.cwiseMin(ps.x[i]);
+      hi = hi.cwiseMax(ps.x[i]);
+    }
+    if (ps.size() == 0) lo = hi = Vec::Zero();
+    g.fit(lo, hi);
+  }
   /// Offsets (0, o1[, o2]) of the rows of neighbour cells along axis 0, |o| <= reach.
   template <class F>
   static void forEachRow(int reach, F&& f) {

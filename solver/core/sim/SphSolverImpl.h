@@ -14,16 +14,9 @@ namespace splat {
 
 template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c)
-    : case_(c),
-      kernel_(c.smoothingLength()),
-      eos_(c.material.density, 1.0, 7.0, 0.0),
-      search_(kernel_.support()),
-      control_(c.time) {
-  search_.grid().setCellsPerSupport(c.numerics.cells_per_support);
-  const K& k = kernel_;
-  setUp(buildScene<D>(
-      c, [k](double r) { return k.W(r); }, kernel_.support()));
-}
+    : SphSolver(c, buildScene<D>(
+                       c, [k = K(c.smoothingLength())](double r) { return k.W(r); },
+                       K(c.smoothingLength()).support())) {}
 
 template <int D, class K>
 SphSolver<D, K>::SphSolver(const Case& c, Scene<D> scene, const std::function<void(CellGrid<D>&)>& configure)
