@@ -7,6 +7,8 @@ splat_gtest(splat_core_tests LABEL unit SOURCES
   CanonicalOrderTest.cpp
   MomentumTermTest.cpp
   FluidSampleTest.cpp
+  ConnectedClustersTest.cpp
+  ImpactMetricsTest.cpp
 )
 
 # One thread (so no thread waits at a barrier): the validation scenes are small (0.7k-4k particles),
