@@ -21,4 +21,5 @@ splat_gtest(splat_physics_tests LABEL physics ENVIRONMENT OMP_NUM_THREADS=1 SOUR
   ConservationTest.cpp
   ImpactWallTest.cpp
   CavitationTest.cpp
+  EllipticalDropTest.cpp
 )
