@@ -22,4 +22,5 @@ splat_gtest(splat_physics_tests LABEL physics ENVIRONMENT OMP_NUM_THREADS=1 SOUR
   ImpactWallTest.cpp
   CavitationTest.cpp
   EllipticalDropTest.cpp
+  SlidingFilmTest.cpp
 )
