@@ -7,6 +7,7 @@ splat_gtest(splat_core_tests LABEL unit SOURCES
   CanonicalOrderTest.cpp
   MomentumTermTest.cpp
   FluidSampleTest.cpp
+  ParticleShiftingTest.cpp
   ConnectedClustersTest.cpp
   ImpactMetricsTest.cpp
 )
@@ -23,4 +24,5 @@ splat_gtest(splat_physics_tests LABEL physics ENVIRONMENT OMP_NUM_THREADS=1 SOUR
   CavitationTest.cpp
   EllipticalDropTest.cpp
   SlidingFilmTest.cpp
+  ImpactVofTest.cpp
 )

@@ -26,7 +26,9 @@ inline double cavitationPressure(const Case& c, double deficit = kCavitationDens
 }
 
 /// Continuity density with delta-SPH diffusion (Molteni & Colagrossi 2009; Antuono et al. 2010,
-/// delta = 0.1), Wendland C2 at h = 1.5 dx, and the tension limit above. Needs c.material.density
+/// delta = 0.1), Wendland C2 at h = 2 dx, the tension limit above, walls that carry tension and
+/// delta+-SPH shifting (Sun et al. 2017) at half the paper's coefficient: the numerics of
+/// cases/validation/impact-2d-vof.toml (docs/physics-models.md, "Coherent film"). Needs c.material.density
 /// and c.numerics.sound_speed set (the limit is a fraction of the EOS stiffness).
 inline void useCoherentFilmNumerics(Case& c) {
   if (!(c.numerics.sound_speed > 0.0))
@@ -34,8 +36,12 @@ inline void useCoherentFilmNumerics(Case& c) {
   c.numerics.density = DensityModel::Continuity;
   c.numerics.density_diffusion = 0.1;
   c.numerics.kernel = KernelType::WendlandC2;
-  c.numerics.smoothing_ratio = 1.5;
+  c.numerics.smoothing_ratio = 2.0;  // 50 neighbours in 2D: the film tears at 1.5 (28)
   c.numerics.cavitation_pressure = cavitationPressure(c);
+  c.numerics.wall_tension = true;  // a wetted wall holds the film (else it lifts off under tension)
+  c.numerics.shifting = ShiftingModel::DeltaPlus;
+  c.numerics.shifting_coefficient = 0.5;
+  c.numerics.viscosity = ViscosityModel::Morris;  // Eq. 3 kicks free-surface particles off the sheet
 }
 
 }  // namespace splat::testing

@@ -16,6 +16,8 @@
 // carries the initial outermost particles to the tips, so no dx/2 surface offset is guessed; it sees
 // the tips) and the second moments over the initial lattice's (the bulk; a stray tip particle moves
 // them little). Dx = R/25, 1976 particles, ~3 s on one thread.
+// Measured with delta+-SPH shifting (the default here, t = 0.0076 s): a -0.58 / +0.44 %, b +0.83 /
+// +0.20 %, volume -0.02 %, one cluster at the fixed 1.5 dx link at every sample.
 // Measured before particle shifting (t = 0.0076 s, a: extent / moment, b: extent / moment):
 // continuity + delta 0.1, Wendland C2 h = 1.5 dx (the default here): a +3.8 / +4.7 %, b +1.5 / +0.4 %,
 // volume -0.06 %, tips intact: it FAILS on a (within 2 % up to t = 0.006 s). The minor axis is the
@@ -176,9 +178,11 @@ Case dropCase(const std::function<void(Case&)>& numerics) {
 }
 
 /// The probe's bounds. The exact flow stretches the initial lattice by b/R along z (1.94 at
-/// t = 0.0076 s), so a fixed link of 1.5 dx would cut even the exact solution into rows once
+/// t = 0.0076 s), so a fixed link of 1.5 dx would cut the exact affine map into rows once
 /// b > 1.5 R: break-up is a gap wider than 1.5 x the exact flow's largest spacing, 1.5 dx b(t)/R.
-void expectEllipse(const std::vector<DropSample>& samples, const char* name) {
+/// Particle shifting keeps the spacing near dx, so the coherent formulation must also stay one
+/// cluster at the fixed 1.5 dx link (without shifting: 36 clusters at t = 0.0076 s).
+void expectEllipse(const std::vector<DropSample>& samples, const char* name, bool shifted) {
   for (const DropSample& d : samples) {
     const Ellipse e = exactEllipse(d.t);
     EXPECT_NEAR(d.a_extent, e.a, kTolerance * e.a) << name << " t = " << d.t;
@@ -186,6 +190,9 @@ void expectEllipse(const std::vector<DropSample>& samples, const char* name) {
     EXPECT_NEAR(d.a_moment, e.a, kTolerance * e.a) << name << " t = " << d.t;
     EXPECT_NEAR(d.b_moment, e.b, kTolerance * e.b) << name << " t = " << d.t;
     EXPECT_EQ(d.clusters_stretched, 1u) << name << " t = " << d.t << ": the tips broke up";
+    if (shifted) {
+      EXPECT_EQ(d.clusters_fixed, 1u) << name << " t = " << d.t << ": clusters at a 1.5 dx link";
+    }
   }
 }
 
@@ -196,7 +203,7 @@ std::vector<DropSample> runDropCase(const Case& c, const char* name) {
 
 TEST(EllipticalDrop, CoherentFilmNumericsFollowTheIncompressibleEllipse) {
   const Case c = dropCase(testing::useCoherentFilmNumerics);
-  expectEllipse(runDropCase(c, "coherent-film numerics"), "coherent-film numerics");
+  expectEllipse(runDropCase(c, "coherent-film numerics"), "coherent-film numerics", true);
 }
 
 struct DropConfig {
@@ -219,7 +226,7 @@ TEST_P(EllipticalDropSurvey, DISABLED_SemiAxesAndTips) {
       k.numerics.cavitation_pressure = 0.0;
     }
   });
-  expectEllipse(runDropCase(c, dc.name), dc.name);
+  expectEllipse(runDropCase(c, dc.name), dc.name, c.numerics.shifting != ShiftingModel::None);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,7 +1,10 @@
 // A YSZ liquid film sliding on a no-slip substrate: the sheet a splat spreads as, without the
-// impact. 6 particles thick (dx = 1.5 um, 9 um), 90 um long, starting at 60 m/s along a long
-// stationary substrate (longer than the 1.2 mm it could travel in 20 us); hydrodynamics only (no
-// heat, phase or surface tension), rho = 5890 kg/m^3, mu = 0.008 Pa s (viscous time H^2/nu = 60 us).
+// impact. 6 particles thick (dx = 1.5 um, 9 um), periodic along x over 90 um, starting at 60 m/s
+// over a stationary substrate; hydrodynamics only (no heat, phase or surface tension),
+// rho = 5890 kg/m^3, mu = 0.008 Pa s (viscous time H^2/nu = 60 us). Periodic, because a finite film
+// on a no-slip wall is laid down by its own shear: its top overtakes its bottom and the sheet thins
+// physically (measured: 90 um -> 1.1 mm long, 0.5 dx thick at 20 us), which no link length can keep
+// one cluster; the periodic sheet only decelerates (Stokes layer), so any tearing is numerical.
 // A coherent-film formulation (CoherentNumerics.h) must keep it one sheet: one connected cluster
 // (link 1.5 dx) for 20 us, no particle through the wall, and its volume sum m/rho within 1 % of
 // sum m/rho0. The survey suite (DISABLED_, run it with --gtest_also_run_disabled_tests
@@ -41,8 +44,6 @@ constexpr double kC0 = 10 * kSpeed;  // m/s: Ma = 0.1
 constexpr double kEnd = 20e-6;       // s
 constexpr double kSample = 2e-6;     // s between printed samples
 constexpr int kCheckEvery = 10;      // steps between cluster checks
-// Substrate: 10 dx behind the film, the film, the 1.2 mm it could travel and 20 dx beyond.
-constexpr double kSubstrate = 10 * kDx + kLength + kSpeed * kEnd + 20 * kDx;
 
 struct FilmRun {
   std::size_t max_clusters = 1;  ///< most clusters seen at a check
@@ -52,7 +53,19 @@ struct FilmRun {
   long crossings = 0;            ///< particle-steps at z <= 0
   double worst_volume = 0.0;     ///< worst |sum m/rho / sum m/rho0 - 1|
   bool stable = true;
+  double final_mean_u = 0.0;  ///< mass-averaged x velocity at kEnd, m/s
 };
+
+/// The mean speed of a film of thickness H released at U over a no-slip wall, free top (the Stokes
+/// layer's series): u/U = sum_k 8/((2k+1)^2 pi^2) exp(-(2k+1)^2 pi^2 nu t / (4 H^2)).
+double analyticMeanSpeed(double U, double H, double nu, double t) {
+  double s = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const double n = (2 * k + 1) * M_PI;
+    s += 8.0 / (n * n) * std::exp(-n * n * nu * t / (4 * H * H));
+  }
+  return U * s;
+}
 
 /// 3 coordinates per fluid particle in frame axes (x, 0, z), for ConnectedClusters.h.
 template <class PS>
@@ -72,17 +85,17 @@ FilmRun runFilm(const Case& c, const K& kernel) {
                         ? std::function<double(double)>([&](double r) { return kernel.W(r); })
                         : std::function<double(double)>(),
                     kernel.support());
-  const double x0 = -0.5 * kSubstrate + 10 * kDx;
+  const double x0 = -0.5 * kLength;
   b.addFluidBox(VecD<2>(x0, 0.0), VecD<2>(x0 + kLength, kLayers * kDx), VecD<2>(kSpeed, 0.0), 300.0);
   const int layers = wallLayers(kernel.support(), kDx);
-  b.addSubstrate(VecD<2>(-0.5 * kSubstrate, 0.0), VecD<2>(0.5 * kSubstrate, 0.0), layers, 300.0);
+  b.addSubstrate(VecD<2>(x0, 0.0), VecD<2>(x0 + kLength, 0.0), layers, 300.0);
   Scene<2> s = b.build();
   // The substrate no particle may pass, as buildScene() sets it for an impact (plane repulsion).
   s.slab.enabled = true;
   s.slab.layers = layers;
   s.slab.depth = layers * kDx;
-  s.slab.half_extent[0] = 0.5 * kSubstrate;
-  SphSolver<2, K> sim(c, std::move(s));
+  s.slab.half_extent[0] = kLength;  // covers the periodic domain
+  SphSolver<2, K> sim(c, std::move(s), [&](CellGrid<2>& g) { g.setPeriodic(0, x0, x0 + kLength); });
   const auto& ps = sim.particles();
   const std::size_t nf = ps.fluidCount();
   FilmRun r;
@@ -113,6 +126,7 @@ FilmRun runFilm(const Case& c, const K& kernel) {
           top = std::max(top, ps.x[i][1]);
         }
         r.worst_volume = std::max(r.worst_volume, std::abs(v / v0 - 1));
+        if (at_end) r.final_mean_u = mu / mass;
         if (sample) {
           // Mean thickness: the film's area over its length (outer edge to outer edge).
           std::printf(
@@ -152,6 +166,13 @@ void expectCoherentFilm(const FilmRun& r, const char* name) {
   EXPECT_EQ(r.crossings, 0) << name;
   EXPECT_GT(r.min_z, 0.0) << name;
   EXPECT_LT(r.worst_volume, 0.01) << name;
+  // The wall's viscous traction: the sheet slows as the Stokes layer says (the wall at z = 0, the
+  // sheet kLayers dx thick). 10 %: six particles across the layer (measured +6.8 % at 20 us); a film
+  // that lifts off the wall (no wall tension) is +108 % too fast, one without shifting +28 %.
+  const double expected = analyticMeanSpeed(kSpeed, kLayers * kDx, kMu / kRho0, kEnd);
+  std::printf("  mean speed at %.0f us: %.2f m/s, Stokes layer %.2f m/s (%+.1f %%)\n", 1e6 * kEnd,
+              r.final_mean_u, expected, 100 * (r.final_mean_u / expected - 1));
+  EXPECT_NEAR(r.final_mean_u, expected, 0.10 * expected) << name;
 }
 
 FilmRun runFilmCase(const Case& c, const char* name) {
@@ -169,6 +190,9 @@ struct FilmConfig {
   DensityModel density;
   KernelType kernel;
   double smoothing_ratio;
+  bool shifting = true;
+  bool wall_tension = true;
+  bool tensile_control = false;
 };
 class SlidingFilmSurvey : public ::testing::TestWithParam<FilmConfig> {};
 
@@ -178,6 +202,9 @@ TEST_P(SlidingFilmSurvey, DISABLED_OneSheetNoCrossingVolume) {
     testing::useCoherentFilmNumerics(k);
     k.numerics.kernel = fc.kernel;
     k.numerics.smoothing_ratio = fc.smoothing_ratio;
+    k.numerics.shifting = fc.shifting ? ShiftingModel::DeltaPlus : ShiftingModel::None;
+    k.numerics.wall_tension = fc.wall_tension;
+    if (fc.tensile_control) k.numerics.pressure_term = PressureTerm::TensileControl;
     if (fc.density == DensityModel::Summation) {
       k.numerics.density = DensityModel::Summation;
       k.numerics.density_diffusion = 0.0;
@@ -195,7 +222,11 @@ INSTANTIATE_TEST_SUITE_P(
         FilmConfig{"SummationCubicH10", DensityModel::Summation, KernelType::CubicSpline, 1.0},
         FilmConfig{"ContinuityWendlandC2h13", DensityModel::Continuity, KernelType::WendlandC2, 1.3},
         FilmConfig{"ContinuityWendlandC2h15", DensityModel::Continuity, KernelType::WendlandC2, 1.5},
-        FilmConfig{"ContinuityCubicH10", DensityModel::Continuity, KernelType::CubicSpline, 1.0}),
+        FilmConfig{"ContinuityCubicH10", DensityModel::Continuity, KernelType::CubicSpline, 1.0},
+        FilmConfig{"NoShifting", DensityModel::Continuity, KernelType::WendlandC2, 1.5, false},
+        FilmConfig{"NoWallTension", DensityModel::Continuity, KernelType::WendlandC2, 1.5, true, false},
+        FilmConfig{"TensileControl", DensityModel::Continuity, KernelType::WendlandC2, 1.5, true, true,
+                   true}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -91,6 +91,11 @@ TEST(CaseReader, CrossKeyChecks) {
             std::string::npos);
   EXPECT_NE(errorOf("[time]\nend = 1e-6\noutput_interval = 2e-6\n").find("time.output_interval"),
             std::string::npos);
+  // The tensile control reads the shifting model's free-surface indicator.
+  EXPECT_NE(errorOf("[numerics]\npressure_term = \"tensile_control\"\n").find("numerics.shifting"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("[numerics]\npressure_term = \"tensile_control\"\nshifting = \"delta_plus\"\n"), "");
+  EXPECT_NE(errorOf("[numerics]\nshifting = \"fickian\"\n").find("delta_plus"), std::string::npos);
 }
 
 TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {

@@ -12,7 +12,8 @@ namespace splat {
 enum class KernelType { CubicSpline, WendlandC2, WendlandC4 };
 enum class DensityModel { Summation, Continuity };
 enum class ViscosityModel { NewtonianStress, Morris, None };
-enum class PressureTerm { Symmetric };
+enum class PressureTerm { Symmetric, TensileControl };
+enum class ShiftingModel { None, DeltaPlus };
 enum class WallCondition { NoSlip, FreeSlip };
 enum class Lattice { Square, Hexagonal };
 enum class DropletShape { Auto, Sphere, Disk };
@@ -83,7 +84,11 @@ struct NumericsSpec {
   double artificial_viscosity_alpha = 0.0;
   double artificial_viscosity_beta = 0.0;
   double artificial_stress = 0.0;  ///< epsilon of Monaghan (2000); 0: off, 0.2 typical
-  int reorder_interval = 50;       ///< steps between spatial re-sorts of particles
+  bool wall_tension = false;       ///< fluid-wall pairs carry negative pressure (false: a wall only pushes)
+  ShiftingModel shifting = ShiftingModel::None;  ///< particle shifting (physics/hydro/ParticleShifting.h)
+  double shifting_coefficient = 1.0;             ///< multiplies the delta+-SPH shift (Sun et al. 2017: 1)
+  double shifting_limit = 0.1;                   ///< largest shift per step, in dx
+  int reorder_interval = 50;                     ///< steps between spatial re-sorts of particles
   int cells_per_support =
       1;  ///< neighbour-search cells per kernel support (speed only: results do not depend on it)
 };

@@ -170,8 +170,11 @@ Schema<Case> makeCaseSchema() {
       {"newtonian_stress", "morris", "none"},
       "viscosity: full Newtonian stress (Eq. 3), Morris laminar, or none");
   s.enumeration<PressureTerm>(
-      "numerics.pressure_term", [](C& c) -> PressureTerm& { return c.numerics.pressure_term; }, {"symmetric"},
-      "pressure term of the momentum equation: the study's symmetric form (Eq. 2)");
+      "numerics.pressure_term", [](C& c) -> PressureTerm& { return c.numerics.pressure_term; },
+      {"symmetric", "tensile_control"},
+      "pressure term of the momentum equation: the study's symmetric form (Eq. 2), or with the tensile "
+      "instability control of Sun et al. (2018) (|p_i| for p_i < 0 away from the free surface; needs "
+      "numerics.shifting = \"delta_plus\", whose free-surface indicator it uses)");
   s.number(
       "numerics.artificial_viscosity_alpha",
       [](C& c) -> double& { return c.numerics.artificial_viscosity_alpha; }, "",
@@ -183,6 +186,22 @@ Schema<Case> makeCaseSchema() {
   s.number(
       "numerics.artificial_stress", [](C& c) -> double& { return c.numerics.artificial_stress; }, "",
       "Monaghan (2000) artificial stress epsilon (0: off)", 0, 1);
+  s.boolean(
+      "numerics.wall_tension", [](C& c) -> bool& { return c.numerics.wall_tension; },
+      "fluid-wall pairs of the pressure term carry negative pressure (tension, down to "
+      "numerics.cavitation_pressure), as a wall wetted by a liquid does; false: a wall only pushes");
+  s.enumeration<ShiftingModel>(
+      "numerics.shifting", [](C& c) -> ShiftingModel& { return c.numerics.shifting; }, {"none", "delta_plus"},
+      "particle shifting: none, or delta+-SPH (Sun et al. 2017: a Fickian shift made tangential near the "
+      "free surface, detected from the renormalisation matrix)");
+  s.number(
+      "numerics.shifting_coefficient", [](C& c) -> double& { return c.numerics.shifting_coefficient; }, "",
+      "multiplies the delta+-SPH shift -(2h)^2 (|v|max dt/h) sum_j [1 + R (W_ij/W(dx))^4] grad W_ij V_j "
+      "(1: Sun et al. 2017)",
+      0, 10);
+  s.number(
+      "numerics.shifting_limit", [](C& c) -> double& { return c.numerics.shifting_limit; }, "",
+      "largest shift per step, in units of dx", 0, 1);
   s.integer<int>(
       "numerics.reorder_interval", [](C& c) -> int& { return c.numerics.reorder_interval; },
       "steps between spatial re-sorts (0: never)", 0, 1e9);

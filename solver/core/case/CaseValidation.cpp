@@ -36,6 +36,10 @@ void validateCase(const Case& c, const KeyLocator& where) {
   if (c.time.output_interval > c.time.end) fail("time.output_interval", "must not exceed time.end");
   if (c.numerics.density_diffusion > 0 && c.numerics.density == DensityModel::Summation)
     fail("numerics.density_diffusion", "delta-SPH diffusion needs numerics.density = \"continuity\"");
+  if (c.numerics.pressure_term == PressureTerm::TensileControl &&
+      c.numerics.shifting != ShiftingModel::DeltaPlus)
+    fail("numerics.pressure_term",
+         "\"tensile_control\" needs numerics.shifting = \"delta_plus\" (its free-surface indicator)");
   if (c.physics.phase == PhaseModelType::Enthalpy && c.material.melting_temperature <= 0)
     fail("material.melting_temperature", "the enthalpy phase model needs a melting temperature > 0");
   if (c.physics.surface_tension != SurfaceTensionModel::None && c.material.surface_tension <= 0 &&

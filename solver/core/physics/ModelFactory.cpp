@@ -5,6 +5,7 @@
 #include "kernel/WendlandC2.h"
 #include "kernel/WendlandC4.h"
 #include "physics/heat/EnergyEquation.h"
+#include "physics/hydro/ParticleShifting.h"
 #include "physics/phase/EnthalpyPhase.h"
 #include "physics/surface/ContinuumSurfaceForce.h"
 #include "physics/surface/LennardJones.h"
@@ -15,8 +16,12 @@ namespace splat {
 template <int D, class K>
 std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
   std::vector<std::unique_ptr<PhysicsModel<D, K>>> models;
-  // Order = call order within each stage: the phase rule (freezing, mushy viscosity in beforeForces),
-  // surface tension (addForces), the energy equation (its rates in afterForces, after every force).
+  // Order = call order within each stage: particle shifting (its surface indicator in beforeForces,
+  // before the momentum equation reads it; the shift in afterDrift), the phase rule (freezing, mushy
+  // viscosity in beforeForces), surface tension (addForces), the energy equation (its rates in afterForces,
+  // after every force).
+  if (c.numerics.shifting == ShiftingModel::DeltaPlus)
+    models.push_back(std::make_unique<ParticleShifting<D, K>>(c));
   if (c.physics.phase == PhaseModelType::Enthalpy) models.push_back(std::make_unique<EnthalpyPhase<D, K>>(c));
   if (c.physics.surface_tension == SurfaceTensionModel::PairwiseCosine)
     models.push_back(std::make_unique<PairwiseCosine<D, K>>(c));

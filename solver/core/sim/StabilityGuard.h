@@ -84,7 +84,9 @@ class StabilityGuard {
   static bool belowSubstrate(const VecD<D>& x, const SubstrateSlab<D>& slab) {
     if (!slab.enabled || !(x[D - 1] < -slab.depth)) return false;
     for (int a = 0; a < D - 1; ++a)
-      if (std::abs(x[a]) > slab.half_extent[a]) return false;  // fell past the edge: not a crossing
+      // Fell past the edge, or was drawn round it (a wetted wall's tension, numerics.wall_tension,
+      // pulls liquid round the end face): within a wall thickness of the edge it is not a crossing.
+      if (std::abs(x[a]) > slab.half_extent[a] - slab.depth) return false;
     return true;
   }
   template <int D>
