@@ -31,6 +31,7 @@ set(splat_share_files
   scripts/splat_camera.py
   scripts/splat_montage.py
   scripts/splat_errors.py
+  scripts/splat_zoom.py
   presets/SplatSPH_Phase.json
   presets/SplatSPH_Temperature.json
   examples/extract_metrics.py
