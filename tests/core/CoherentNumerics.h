@@ -44,4 +44,17 @@ inline void useCoherentFilmNumerics(Case& c) {
   c.numerics.viscosity = ViscosityModel::Morris;  // Eq. 3 kicks free-surface particles off the sheet
 }
 
+/// A survey variant: the coherent numerics with another kernel and h/dx, and with summation density
+/// (Eq. 1, no diffusion, no tension limit) when `density` says so.
+inline void useSurveyNumerics(Case& c, DensityModel density, KernelType kernel, double smoothing_ratio) {
+  useCoherentFilmNumerics(c);
+  c.numerics.kernel = kernel;
+  c.numerics.smoothing_ratio = smoothing_ratio;
+  if (density == DensityModel::Summation) {
+    c.numerics.density = DensityModel::Summation;
+    c.numerics.density_diffusion = 0.0;
+    c.numerics.cavitation_pressure = 0.0;
+  }
+}
+
 }  // namespace splat::testing

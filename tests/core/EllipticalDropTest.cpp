@@ -216,16 +216,8 @@ class EllipticalDropSurvey : public ::testing::TestWithParam<DropConfig> {};
 
 TEST_P(EllipticalDropSurvey, DISABLED_SemiAxesAndTips) {
   const DropConfig dc = GetParam();
-  const Case c = dropCase([&](Case& k) {
-    testing::useCoherentFilmNumerics(k);
-    k.numerics.kernel = dc.kernel;
-    k.numerics.smoothing_ratio = dc.smoothing_ratio;
-    if (dc.density == DensityModel::Summation) {
-      k.numerics.density = DensityModel::Summation;
-      k.numerics.density_diffusion = 0.0;
-      k.numerics.cavitation_pressure = 0.0;
-    }
-  });
+  const Case c =
+      dropCase([&](Case& k) { testing::useSurveyNumerics(k, dc.density, dc.kernel, dc.smoothing_ratio); });
   expectEllipse(runDropCase(c, dc.name), dc.name, c.numerics.shifting != ShiftingModel::None);
 }
 

@@ -199,17 +199,10 @@ class SlidingFilmSurvey : public ::testing::TestWithParam<FilmConfig> {};
 TEST_P(SlidingFilmSurvey, DISABLED_OneSheetNoCrossingVolume) {
   const FilmConfig fc = GetParam();
   const Case c = filmCase([&](Case& k) {
-    testing::useCoherentFilmNumerics(k);
-    k.numerics.kernel = fc.kernel;
-    k.numerics.smoothing_ratio = fc.smoothing_ratio;
+    testing::useSurveyNumerics(k, fc.density, fc.kernel, fc.smoothing_ratio);
     k.numerics.shifting = fc.shifting ? ShiftingModel::DeltaPlus : ShiftingModel::None;
     k.numerics.wall_tension = fc.wall_tension;
     if (fc.tensile_control) k.numerics.pressure_term = PressureTerm::TensileControl;
-    if (fc.density == DensityModel::Summation) {
-      k.numerics.density = DensityModel::Summation;
-      k.numerics.density_diffusion = 0.0;
-      k.numerics.cavitation_pressure = 0.0;
-    }
   });
   expectCoherentFilm(runFilmCase(c, fc.name), fc.name);
 }

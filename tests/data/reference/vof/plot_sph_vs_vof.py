@@ -1,0 +1,66 @@
+#!/usr/bin/python3
+"""SPH against the Gerris VOF reference, one figure per scene (docs/images/vof-normal.png, vof-45.png).
+
+The SPH curves come from the VOF comparison test, which writes them when SPLAT_VOF_CURVES is set:
+  mkdir -p /tmp/curves
+  SPLAT_VOF_CURVES=/tmp/curves OMP_NUM_THREADS=1 build/bin/splat_physics_tests --gtest_filter='*ImpactAgainstVof*'
+  /usr/bin/python3 tests/data/reference/vof/plot_sph_vs_vof.py /tmp/curves docs/images
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENES = [("vof-normal.png", "normal impact", "caseA", "Normal"), ("vof-45.png", "45 deg from the normal", "caseB", "Oblique45")]
+
+
+def read(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def main(curves, out):
+    for png, title, vof, sph in SCENES:
+        fig, axs = plt.subplots(1, 3, figsize=(13, 3.6))
+        for level, style in (("L8", "k-"), ("L9", "k--")):
+            path = os.path.join(HERE, "%s_%s.csv" % (vof, level))
+            if not os.path.exists(path):
+                continue
+            v = read(path)
+            t = [1e6 * x for x in v["time_s"]]
+            label = "VOF %s (%d cells/d)" % (level, 64 if level == "L8" else 128)
+            axs[0].plot(t, v["wet_cov_over_d"], style, label=label)
+            axs[1].plot(t, v["frac_below20"], style, label=label)
+            axs[2].plot(t, v["ejected_frac"], style, label=label)
+        for name, colour in (("Dx2p0", "tab:orange"), ("Dx1p5", "tab:blue")):
+            path = os.path.join(curves, sph + name + ".csv")
+            if not os.path.exists(path):
+                continue
+            s = read(path)
+            t = [1e6 * x for x in s["time_s"]]
+            label = "SPH dx = %.1f um" % (1e6 * s["dx_m"][0])
+            axs[0].plot(t, s["covered_spread_factor"], "o-", color=colour, ms=3, label=label)
+            axs[1].plot(t, s["near_wall_mass_fraction"], "o-", color=colour, ms=3, label=label)
+            axs[2].plot(t, s["detached_mass_fraction"], "o-", color=colour, ms=3, label=label)
+        axs[0].set_ylabel("spread factor (wetted length / d)")
+        axs[1].set_ylabel("liquid fraction below z = 20 um")
+        axs[2].set_ylabel("detached fraction")
+        axs[2].set_ylim(-0.02, 0.3)
+        for ax in axs:
+            ax.set_xlabel("t [us]")
+            ax.grid(alpha=0.3)
+        axs[0].legend(fontsize=8)
+        fig.suptitle("2D YSZ droplet, d = 60 um, 80 m/s, %s: SPH (coherent-film numerics) vs Gerris VOF" % title)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, png), dpi=90)
+        print("wrote", os.path.join(out, png))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
