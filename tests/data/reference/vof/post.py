@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Measured quantities of the Gerris VOF impact runs (definitions: README.md, section 'Quantities').
 
-    /usr/bin/python3 post.py caseA_L8 caseB_L8 [caseA_L9 ...]
+    /usr/bin/python3 post.py caseA_L8 caseB_L8 [caseA_L9 ...]   # -> <name>.csv
+    /usr/bin/python3 post.py --table [names]                     # markdown table at 0.5..10 us
+    /usr/bin/python3 post.py --compare [caseA caseB]             # L9 - L8 at common times
 
 reads run_<name>/cells-*.txt (text dumps of all leaf cells: x y z T U V Lv, Gerris units) and
 writes <name>.csv next to this script.  Needs numpy and scipy (ndimage.label).
@@ -187,7 +189,60 @@ def process(name, here):
     return rows
 
 
+def read_csv(path):
+    import csv
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {round(float(r["time_s"]) * 1e6, 4): r for r in rows}
+
+
+TABLE_COLS = [("wet_len_over_d", "%.2f"), ("frac_below20", "%.3f"), ("ejected_frac", "%.3f"),
+              ("hmax_um", "%.1f"), ("film_mid_um", "%.2f"), ("x_down_um", "%.0f"),
+              ("x_up_um", "%.0f"), ("mass_err", "%+.1e")]
+
+
+def table(names, here, times=(0.5, 1, 2, 3, 5, 10)):
+    """Markdown table of the main curves at the given times (us)."""
+    print("| run | t [us] | " + " | ".join(c for c, _ in TABLE_COLS) + " |")
+    print("|---|---|" + "---|" * len(TABLE_COLS))
+    for n in names:
+        p = os.path.join(here, n + ".csv")
+        if not os.path.exists(p):
+            continue
+        d = read_csv(p)
+        for t in times:
+            if t in d:
+                print("| %s | %g | " % (n, t) + " | ".join(f % float(d[t][c]) for c, f in TABLE_COLS) + " |")
+
+
+def compare(case, here, cols=("wet_len_over_d", "frac_below20", "ejected_frac", "hmax_um",
+                                "film_mid_um", "x_down_um", "x_up_um")):
+    """L9 minus L8 at the common output times (markdown)."""
+    a = read_csv(os.path.join(here, case + "_L8.csv"))
+    b = read_csv(os.path.join(here, case + "_L9.csv"))
+    ts = sorted(set(a) & set(b))
+    print("| %s t [us] | " % case + " | ".join("%s L8 / L9 / diff" % c for c in cols) + " |")
+    print("|---|" + "---|" * len(cols))
+    for t in ts:
+        if t == 0:
+            continue
+        cells = []
+        for c in cols:
+            x8, x9 = float(a[t][c]), float(b[t][c])
+            cells.append("%.3g / %.3g / %+.3g" % (x8, x9, x9 - x8))
+        print("| %g | " % t + " | ".join(cells) + " |")
+
+
 if __name__ == "__main__":
     here = os.path.dirname(os.path.abspath(__file__))
-    for n in sys.argv[1:] or ["caseA_L8", "caseB_L8"]:
-        process(n, here)
+    args = sys.argv[1:]
+    if args[:1] == ["--table"]:
+        table(args[1:] or ["caseA_L8", "caseA_L9", "caseB_L8", "caseB_L9"], here)
+    elif args[:1] == ["--compare"]:
+        for c in args[1:] or ["caseA", "caseB"]:
+            if os.path.exists(os.path.join(here, c + "_L9.csv")):
+                compare(c, here)
+                print()
+    else:
+        for n in args or ["caseA_L8", "caseB_L8"]:
+            process(n, here)
