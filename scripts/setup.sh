@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth qttools5-dev qtxmlpatterns5-dev-tools
+  python3-matplotlib python3-scipy  # splat_zoom.py figures; the VOF reference's scripts (tests/data/reference/vof)
 )
 
 missing=()
