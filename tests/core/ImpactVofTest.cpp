@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -82,6 +83,8 @@ struct VofScene {
   const char* vof;  ///< curve file under tests/data/reference/vof/
   double dx;        ///< m
 };
+/// gtest prints the parameter in test listings (else as raw bytes).
+void PrintTo(const VofScene& s, std::ostream* os) { *os << s.name; }
 class ImpactAgainstVof : public ::testing::TestWithParam<VofScene> {};
 
 TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
