@@ -11,7 +11,7 @@
 // (0.5 us, -10 %). The study's formulation (summation + clamp, cubic h = dx) is -88 % / 85 points at
 // 1.5 um; at h = 1.5 dx, walls that only push: the film lifts off (-95 % / 49 points at 5 us; with
 // shifting -100 % / 100), walls with tension but no shifting -64 % / 25 (docs/physics-models.md,
-// "Coherent film"). ~5 min CPU for the four.
+// "Coherent film"). 154 s for the four (CI, 2 cores, ctest -j2).
 // With SPLAT_VOF_CURVES=DIR set, each run also writes its curves to DIR/<test name>.csv, from which
 // tests/data/reference/vof/plot_sph_vs_vof.py draws docs/images/vof-*.png.
 #include <gtest/gtest.h>
