@@ -2,9 +2,9 @@
 """SPH against the Gerris VOF reference, one figure per scene (docs/images/vof-normal.png, vof-45.png).
 
 The SPH curves come from the VOF comparison test, which writes them when SPLAT_VOF_CURVES is set:
-  mkdir -p /tmp/curves
-  SPLAT_VOF_CURVES=/tmp/curves OMP_NUM_THREADS=1 build/bin/splat_physics_tests --gtest_filter='*ImpactAgainstVof*'
-  /usr/bin/python3 tests/data/reference/vof/plot_sph_vs_vof.py /tmp/curves docs/images
+  curves=$(mktemp -d)
+  SPLAT_VOF_CURVES=$curves OMP_NUM_THREADS=1 build/bin/splat_physics_tests --gtest_filter='*ImpactAgainstVof*'
+  /usr/bin/python3 tests/data/reference/vof/plot_sph_vs_vof.py "$curves" docs/images
 """
 import csv
 import os
