@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "PhysicsScenes.h"
 #include "kernel/WendlandC2.h"
@@ -42,20 +43,28 @@ Scene<2> square(const Case& c, const WendlandC2<2>& k, double displace) {
   return s;
 }
 
-TEST(ParticleShifting, SurfaceIndicatorIsOneInTheBulkAndLowOnTheEdges) {
+/// The square's solver after its first force evaluation (the model's fields are set).
+std::unique_ptr<Solver> squareSolver(double displace) {
   const Case c = shiftingCase();
   const WendlandC2<2> k(c.smoothingLength());
-  Solver sim(c, square(c, k, 0.0));
-  const auto& ps = sim.particles();
+  return std::make_unique<Solver>(c, square(c, k, displace));
+}
+
+/// Distance of a cell centre (in dx) from the nearest edge of the square.
+double inset(double x, double z) { return std::min(std::min(x, kSide - x), std::min(z, kSide - z)); }
+
+TEST(ParticleShifting, SurfaceIndicatorIsOneInTheBulkAndLowOnTheEdges) {
+  const auto sim = squareSolver(0.0);
+  const auto& ps = sim->particles();
   const auto& lambda = ps.fields.values(ps.fields.find("SurfaceIndicator"));
   int bulk = 0, edge = 0;
   for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
     const double x = ps.x[i][0] / kDx, z = ps.x[i][1] / kDx;  // cell centres at 0.5 .. kSide - 0.5
-    const double inset = std::min(std::min(x, kSide - x), std::min(z, kSide - z));
-    if (inset > 4.0) {  // beyond the support (4 dx) from every edge
+    const double in = inset(x, z);
+    if (in > 4.0) {  // beyond the support (4 dx) from every edge
       EXPECT_NEAR(lambda[i], 1.0, 0.02) << "bulk particle at (" << x << ", " << z << ")";
       ++bulk;
-    } else if (inset < 1.0) {  // the outermost row: a flat surface reads ~0.5, a corner less
+    } else if (in < 1.0) {  // the outermost row: a flat surface reads ~0.5, a corner less
       const bool corner = std::max(std::min(x, kSide - x), std::min(z, kSide - z)) < 1.0;
       if (corner) {
         EXPECT_LT(lambda[i], kSurface) << "corner particle at (" << x << ", " << z << ")";
@@ -71,10 +80,8 @@ TEST(ParticleShifting, SurfaceIndicatorIsOneInTheBulkAndLowOnTheEdges) {
 }
 
 TEST(ParticleShifting, DisplacedParticleIsShiftedBackAndTheLatticeIsNot) {
-  const Case c = shiftingCase();
-  const WendlandC2<2> k(c.smoothingLength());
-  Solver sim(c, square(c, k, 0.2));
-  const auto& ps = sim.particles();
+  const auto sim = squareSolver(0.2);
+  const auto& ps = sim->particles();
   const auto& dir = ps.fields.values(ps.fields.find("ShiftDirection"));
   // dr = -C (2h)^2 (|v|max dt/h) dir: a displaced particle's dir points along its displacement (+x).
   std::size_t moved = ps.fluidCount();
@@ -84,12 +91,12 @@ TEST(ParticleShifting, DisplacedParticleIsShiftedBackAndTheLatticeIsNot) {
   EXPECT_GT(dir[2 * moved], 0.0);
   EXPECT_NEAR(dir[2 * moved + 1], 0.0, 1e-9 * std::abs(dir[2 * moved]));
   // A bulk particle of the undisturbed lattice (far from the displaced one and the edges) has no shift.
-  Solver rest(c, square(c, k, 0.0));
-  const auto& pr = rest.particles();
+  const auto rest = squareSolver(0.0);
+  const auto& pr = rest->particles();
   const auto& d0 = pr.fields.values(pr.fields.find("ShiftDirection"));
   for (std::size_t i = 0; i < pr.fluidCount(); ++i) {
     const double x = pr.x[i][0] / kDx, z = pr.x[i][1] / kDx;
-    if (std::min(std::min(x, kSide - x), std::min(z, kSide - z)) > 4.0) {
+    if (inset(x, z) > 4.0) {
       EXPECT_LT(std::hypot(d0[2 * i], d0[2 * i + 1]), 1e-9 * std::abs(dir[2 * moved]));
     }
   }
