@@ -49,13 +49,6 @@ struct VofCurves {
   }
 };
 
-/// key=value with the value in full precision (std::to_string keeps 6 decimals: 1.5e-6 -> 2e-6).
-KeyOverride set(const std::string& key, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", value);
-  return parseOverride(key + "=" + buf);
-}
-
 VofCurves readCurves(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
@@ -92,8 +85,8 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
   const std::string root = SPLAT_SOURCE_DIR;
   const VofCurves vof = readCurves(root + "/tests/data/reference/vof/" + sc.vof);
   Case c = readCase(root + "/cases/validation/impact-2d-vof.toml",
-                    {set("droplet.impact_angle", sc.angle), set("numerics.spacing", sc.dx),
-                     set("droplet.gap", 0.5 * sc.dx)});
+                    {numberOverride("droplet.impact_angle", sc.angle),
+                     numberOverride("numerics.spacing", sc.dx), numberOverride("droplet.gap", 0.5 * sc.dx)});
   auto sim = makeSimulation(c);
   const double d = c.droplet.diameter, rho0 = c.material.density;
   std::printf(

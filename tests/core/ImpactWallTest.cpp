@@ -12,13 +12,6 @@
 namespace splat {
 namespace {
 
-/// The value in full precision (std::to_string keeps 6 decimals: 1.5e-6 became 2e-6 here).
-std::string fullPrecision(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 constexpr double kLength = 160e-6;  // substrate side, m: the 300 m/s jets stay on it for ~0.25 us
 
 struct ImpactCase {
@@ -39,7 +32,7 @@ TEST_P(NormalImpact, DropAt80MetresPerSecondNeverCrossesTheSubstrate) {
        parseOverride("physics.phase=none"), parseOverride("droplet.impact_angle=0"),
        parseOverride("droplet.speed=80"), parseOverride(std::string("numerics.kernel=") + ic.kernel),
        parseOverride("numerics.smoothing_ratio=" + std::to_string(ic.smoothing_ratio)),
-       parseOverride("numerics.spacing=" + fullPrecision(ic.spacing)),
+       numberOverride("numerics.spacing", ic.spacing),
        parseOverride("substrate.length=" + std::to_string(kLength)),
        parseOverride("substrate.width=" + std::to_string(kLength))});
   auto sim = makeSimulation(c);

@@ -84,6 +84,9 @@ TEST(CaseReader, OverridesFromCommandLine) {
   EXPECT_NE(e.find("command line --set droplet.diameter"), std::string::npos) << e;
   EXPECT_NE(errorOf("", {parseOverride("droplet.colour=red")}).find("unknown key"), std::string::npos);
   EXPECT_THROW(parseOverride("no-equals-sign"), CaseError);
+  // A number override keeps every digit (std::to_string would give 2e-6 for 1.5e-6).
+  const Case n = readCaseString("", "t.toml", {numberOverride("numerics.spacing", 1.5e-6)});
+  EXPECT_EQ(n.numerics.spacing, 1.5e-6);
 }
 
 TEST(CaseReader, CrossKeyChecks) {

@@ -1,6 +1,7 @@
 #include "case/CaseReader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -365,6 +366,12 @@ void markdownTable(std::ostringstream& o, const Schema<T>& s, const T& defaults,
 }
 
 }  // namespace
+
+KeyOverride numberOverride(const std::string& path, double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", value);
+  return KeyOverride{path, buf};
+}
 
 KeyOverride parseOverride(const std::string& argument) {
   const auto eq = argument.find('=');

@@ -17,6 +17,9 @@ struct KeyOverride {
 
 /// Parses "key.path=value" (throws CaseError naming the argument when it has no '=').
 KeyOverride parseOverride(const std::string& argument);
+/// The override key.path = value with the number in full precision (%.17g round-trips a double;
+/// std::to_string keeps 6 decimals, so 1.5e-6 became 2e-6).
+KeyOverride numberOverride(const std::string& path, double value);
 
 /// Reads and validates `path`; overrides are applied on top of the file before validation.
 Case readCase(const std::string& path, const std::vector<KeyOverride>& overrides = {});
