@@ -8,6 +8,7 @@ splat_gtest(splat_thermal_unit_tests LABEL unit SOURCES
 splat_gtest(splat_thermal_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLICY=PASSIVE SOURCES
   ConductionTest.cpp
   StefanTest.cpp
+  ContactFreezingTest.cpp
   EnergyBudgetTest.cpp
 )
 

@@ -14,6 +14,8 @@ enum class DensityModel { Summation, Continuity };
 enum class ViscosityModel { NewtonianStress, Morris, None };
 enum class PressureTerm { Symmetric, TensileControl };
 enum class ShiftingModel { None, DeltaPlus };
+enum class ContactFreezing { Particle, Skin };
+enum class SolidPressure { Own, Extrapolated };
 enum class WallCondition { NoSlip, FreeSlip };
 enum class Lattice { Square, Hexagonal };
 enum class DropletShape { Auto, Sphere, Disk };
@@ -115,7 +117,9 @@ struct PhysicsSpec {
   bool viscous_heating = true;
   PhaseModelType phase = PhaseModelType::Enthalpy;
   bool solid_is_wall = true;            ///< solid particles stop and act as wall
+  SolidPressure solid_pressure = SolidPressure::Own;  ///< a frozen particle's pressure (AdamiWalls.h)
   double mushy_viscosity_factor = 1.0;  ///< mu multiplier at f = 0 in the mushy ramp (1: off)
+  ContactFreezing contact_freezing = ContactFreezing::Particle;  ///< physics/phase/FrozenSkin.h
   SurfaceTensionModel surface_tension = SurfaceTensionModel::None;
   LjEpsilonSource lj_epsilon_source = LjEpsilonSource::Calibrated;
   double lj_epsilon = 0.0;              ///< J, when lj_epsilon_source = direct

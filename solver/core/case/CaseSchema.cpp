@@ -268,9 +268,21 @@ Schema<Case> makeCaseSchema() {
   s.boolean(
       "physics.solid_is_wall", [](C& c) -> bool& { return c.physics.solid_is_wall; },
       "solid particles stop and act as wall for the liquid");
+  s.enumeration<SolidPressure>(
+      "physics.solid_pressure", [](C& c) -> SolidPressure& { return c.physics.solid_pressure; },
+      {"own", "extrapolated"},
+      "pressure of a frozen (solid) particle: its own density through the EOS (own), or extrapolated from "
+      "the moving liquid around it as for a wall particle (Adami 2012 Eq. 27)");
   s.number(
       "physics.mushy_viscosity_factor", [](C& c) -> double& { return c.physics.mushy_viscosity_factor; }, "",
       "viscosity multiplier reached at liquid fraction 0 in the mushy zone (1: no ramp)", 1, 1e6);
+  s.enumeration<ContactFreezing>(
+      "physics.contact_freezing", [](C& c) -> ContactFreezing& { return c.physics.contact_freezing; },
+      {"particle", "skin"},
+      "where the solid a liquid forms on the substrate stays: in the particle that forms it (particle: a "
+      "particle sliding over the wall keeps freezing as it slides) or on the substrate under it (skin: a "
+      "frozen skin that stays where it formed and turns the particle over it solid at half a particle's "
+      "volume; needs physics.phase = \"enthalpy\" and an isothermal substrate)");
   s.enumeration<SurfaceTensionModel>(
       "physics.surface_tension", [](C& c) -> SurfaceTensionModel& { return c.physics.surface_tension; },
       {"none", "lennard_jones", "pairwise_cosine", "csf"},

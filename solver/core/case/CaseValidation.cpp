@@ -40,6 +40,15 @@ void validateCase(const Case& c, const KeyLocator& where) {
       c.numerics.shifting != ShiftingModel::DeltaPlus)
     fail("numerics.pressure_term",
          "\"tensile_control\" needs numerics.shifting = \"delta_plus\" (its free-surface indicator)");
+  if (c.physics.contact_freezing == ContactFreezing::Skin) {
+    if (c.physics.phase != PhaseModelType::Enthalpy || c.physics.heat != HeatModel::Conduction)
+      fail("physics.contact_freezing",
+           "\"skin\" needs physics.phase = \"enthalpy\" and physics.heat = \"conduction\"");
+    if (!c.substrate.enabled || c.substrate.thermal != SubstrateThermal::Isothermal || !c.wall_boxes.empty())
+      fail("physics.contact_freezing",
+           "\"skin\" needs the substrate alone as wall (substrate.enabled, substrate.thermal = "
+           "\"isothermal\", no [[wall_box]])");
+  }
   if (c.physics.phase == PhaseModelType::Enthalpy && c.material.melting_temperature <= 0)
     fail("material.melting_temperature", "the enthalpy phase model needs a melting temperature > 0");
   if (c.physics.surface_tension != SurfaceTensionModel::None && c.material.surface_tension <= 0 &&

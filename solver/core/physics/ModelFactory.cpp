@@ -7,6 +7,7 @@
 #include "physics/heat/EnergyEquation.h"
 #include "physics/hydro/ParticleShifting.h"
 #include "physics/phase/EnthalpyPhase.h"
+#include "physics/phase/FrozenSkin.h"
 #include "physics/surface/ContinuumSurfaceForce.h"
 #include "physics/surface/LennardJones.h"
 #include "physics/surface/PairwiseCosine.h"
@@ -19,7 +20,7 @@ std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
   // Order = call order within each stage: particle shifting (its surface indicator in beforeForces,
   // before the momentum equation reads it; the shift in afterDrift), the phase rule (freezing, mushy
   // viscosity in beforeForces), surface tension (addForces), the energy equation (its rates in afterForces,
-  // after every force).
+  // after every force), the frozen skin (after the energy kick).
   if (c.numerics.shifting == ShiftingModel::DeltaPlus)
     models.push_back(std::make_unique<ParticleShifting<D, K>>(c));
   if (c.physics.phase == PhaseModelType::Enthalpy) models.push_back(std::make_unique<EnthalpyPhase<D, K>>(c));
@@ -30,6 +31,8 @@ std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
   if (c.physics.surface_tension == SurfaceTensionModel::Csf)
     models.push_back(std::make_unique<ContinuumSurfaceForce<D, K>>(c));
   if (c.physics.heat != HeatModel::None) models.push_back(std::make_unique<EnergyEquation<D, K>>(c));
+  // The frozen skin banks what the energy kick took below the liquidus: after the energy equation.
+  if (c.physics.contact_freezing == ContactFreezing::Skin) models.push_back(std::make_unique<FrozenSkin<D, K>>(c));
   return models;
 }
 

@@ -41,6 +41,26 @@ class AdamiWalls {
     });
   }
 
+  /// Frozen fluid particles (solid acting as wall, physics.solid_pressure = "extrapolated"): their
+  /// pressure from the moving fluid around them as for a wall (Eq. 27 without the hydrostatic term),
+  /// density from the inverse EOS. Their own continuity density would integrate the shear of the liquid
+  /// sliding over them as compression: measured up to 1e8 Pa in a frozen row under a 45 deg lamella,
+  /// against +-2e6 Pa in the sliding film, enough to lift the film off.
+  void extrapolateFrozen(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, const TaitEos& eos) const {
+    loop.forEachFluid([&](std::size_t i) {
+      if (!ps.frozen[i]) return;
+      double sw = 0.0, sp = 0.0;
+      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
+        if (p.wall || ps.frozen[p.j]) return;
+        const double W = kernel.W(p.r);
+        sw += W;
+        sp += ps.p[p.j] * W;
+      });
+      ps.p[i] = sw > 0.0 ? sp / sw : eos.background();
+      ps.rho[i] = eos.density(ps.p[i]);
+    });
+  }
+
  private:
   bool no_slip_;
   Vec gravity_;

@@ -39,7 +39,8 @@ class Hydrodynamics {
                 const SubstrateSlab<D>& slab)
       : density_(makeDensityFormulation<D, K>(c)),
         walls_(c, gravity),
-        stress_(c.numerics.viscosity == ViscosityModel::NewtonianStress) {
+        stress_(c.numerics.viscosity == ViscosityModel::NewtonianStress),
+        frozen_as_wall_(c.physics.solid_pressure == SolidPressure::Extrapolated) {
     momentum_.configure(c, eos, kernel, gravity);
     momentum_.template term<WallRepulsion>().setSubstrate(slab);
   }
@@ -59,6 +60,7 @@ class Hydrodynamics {
   /// Walls, stress and momentum: ps.a of every fluid particle (the models add theirs after).
   void forces(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, const TaitEos& eos) {
     walls_.extrapolate(ps, loop, kernel, eos);
+    if (frozen_as_wall_) walls_.extrapolateFrozen(ps, loop, kernel, eos);
     if (stress_) newtonianStress(ps, loop, kernel, tau_);
     momentum_.evaluate(ps, loop, kernel, MomentumInputs<D>{ps, stress()});
   }
@@ -71,6 +73,7 @@ class Hydrodynamics {
   AdamiWalls<D, K> walls_;
   MomentumEquation<D, K> momentum_;
   bool stress_;
+  bool frozen_as_wall_;  ///< frozen fluid particles take the wall pressure (AdamiWalls::extrapolateFrozen)
   std::vector<MatD<D>> tau_;
 };
 

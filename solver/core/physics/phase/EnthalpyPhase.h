@@ -96,8 +96,11 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
       if (frozen_at_ >= 0 && eject_) markDetached(ctx);
     }
     const bool all = frozen_at_ >= 0;
+    if (anchored_ < 0) anchored_ = ps.fields.find("Anchored");  // FrozenSkin.h registers it after us
+    const double* anc = anchored_ >= 0 ? ps.fields.values(anchored_).data() : nullptr;
     forEachParticle(0, nf, [&](std::size_t i) {
-      const bool solid = ph[i] == static_cast<double>(Phase::Solid);
+      // A particle the frozen skin anchored holds still while mushy (FrozenSkin.h).
+      const bool solid = ph[i] == static_cast<double>(Phase::Solid) || (anc && anc[i] != 0.0);
       if (eject_ && ej[i] == 0.0 && outsideBox(ps.x[i])) ej[i] = 1.0;
       if (ej[i] != 0.0 || all || (solid_is_wall_ && solid)) {
         if (!ps.frozen[i]) {
@@ -174,6 +177,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   std::array<double, 2> half_;  ///< the substrate's lateral half sizes (scene/SubstrateSlab.h)
   double top_;
   int ejected_ = -1;
+  int anchored_ = -1;  ///< FrozenSkin.h's anchored flag, when that model runs
   ThermalFields f_;
 };
 

@@ -1,0 +1,192 @@
+#pragma once
+// The frozen skin on the substrate (physics.contact_freezing = "skin"; docs/physics-models.md,
+// "Freezing at the contact").
+//
+// Why: the solid a liquid forms on a cold wall stays on the wall; the liquid slides on over it. A
+// particle in wall contact (centre below dx) is a whole slab of thickness dx, so with the enthalpy rule
+// alone the solid it forms rides along with it: a lamella's first row slides at the lamella's speed,
+// its particles are the ones that touched first, and they freeze at the lamella tip about 1.5 us after
+// the contact (the Neumann front s = 2 lambda sqrt(alpha_s t) reaches dx = 1.5 um at 1.6 us), where
+// their solid ramps the rest of the lamella off the wall. On the substrate, the local contact time
+// decides instead: the skin is thickest where the liquid arrived first, thin at the contact line.
+//
+// The closure: the substrate's surface is cut into cells of dx (dx^2 in 3D) under the fluid. An
+// unfrozen fluid particle in wall contact whose energy drops below the liquidus u_l = c_s T_m + L (the
+// heat the wall conduction takes from it, EnergyEquation.h) keeps u_l; the deficit m (u_l - u) goes into
+// the skin of the cell under it (E_c, J; J/m in 2D). The skin's solid mass is E_c / L. Once it holds
+// half a particle's mass (the front has passed a first-row particle's centre, z = dx/2), the unfrozen
+// contact particle nearest the cell's centre takes the skin (u -= E_c / m: liquid fraction 1/2) and
+// stops there for good (anchored: particles.frozen, velocity 0 and its kinetic energy to heat as for
+// any freezing; released only if it melts completely). From then on its own enthalpy carries the front
+// on, as in a column at rest, and so does the particle above it. Energy: the skins' deficit counts in
+// Diagnostics.internal_energy and their solid mass in solid_fraction, so the budget stays closed.
+// Exported: "FrozenSkin" on the substrate's top row, the skin thickness E_c / (rho0 L dx^(D-1)), m.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "physics/PhysicsModel.h"
+#include "physics/heat/ThermalFields.h"
+#include "physics/phase/EnthalpyRule.h"
+#include "scene/SubstrateSlab.h"
+
+namespace splat {
+
+template <int D, class K>
+class FrozenSkin final : public PhysicsModel<D, K> {
+ public:
+  using Context = ModelContext<D, K>;
+  using Vec = VecD<D>;
+
+  explicit FrozenSkin(const Case& c)
+      : rule_(EnthalpyRule::of(c.material, true)),
+        latent_(c.material.latent_heat),
+        dx_(c.numerics.spacing),
+        half_(substrateHalfExtent(c)) {
+    for (int a = 0; a < D - 1; ++a) n_[a] = std::max(1, static_cast<int>(std::ceil(2.0 * half_[a] / dx_ - 1e-9)));
+  }
+
+  std::string name() const override { return "phase/frozen_skin"; }
+
+  void initialise(Context& ctx) override {
+    auto& ps = ctx.particles;
+    f_ = ThermalFields::find(ps);
+    skin_field_ = ps.addField("FrozenSkin", 0.0);
+    anchored_ = ps.addField("Anchored", 0.0, 1, ArrayType::Int32, false);
+    std::size_t cells = 1;
+    for (int a = 0; a < D - 1; ++a) cells *= static_cast<std::size_t>(n_[a]);
+    skin_.assign(cells, 0.0);
+    rho0_ = ctx.eos.rho0();
+    cell_mass_ = rho0_ * std::pow(dx_, D);  // a lattice particle's mass
+  }
+
+  /// After the energy kick (this model comes after EnergyEquation): bank the contact particles'
+  /// deficit below the liquidus, then hand full skins to the particle over them.
+  void kick(Context& ctx, double) override {
+    auto& ps = ctx.particles;
+    auto& u = ps.fields.values(f_.u);
+    auto& anc = ps.fields.values(anchored_);
+    const double ul = rule_.liquidusEnergy();
+    const std::size_t nf = ps.fluidCount();
+    bool any_full = false;
+    for (std::size_t i = 0; i < nf; ++i) {
+      if (anc[i] != 0.0 && u[i] >= ul) anc[i] = 0.0;  // melted completely: free again
+      if (ps.frozen[i] || anc[i] != 0.0 || u[i] >= ul) continue;
+      const long c = contactCell(ps.x[i]);
+      if (c < 0) continue;
+      skin_[c] += ps.m[i] * (ul - u[i]);
+      u[i] = ul;
+      setState(ps, i);
+      ps.fields.values(f_.phase)[i] = static_cast<double>(Phase::Liquid);  // f = 1: its solid is the skin
+      any_full = any_full || skin_[c] >= 0.5 * cell_mass_ * latent_;
+    }
+    if (any_full) anchorFullSkins(ps);
+  }
+
+  void beforeForces(Context& ctx) override { exportSkin(ctx.particles); }
+
+  void diagnostics(const Context&, Diagnostics& d) const override {
+    double e = 0.0;
+    for (double s : skin_) e += s;
+    d.internal_energy -= e;  // the skin's solid is droplet material below the liquidus
+    if (d.mass > 0) {
+      const double solid = std::min(e / latent_ / d.mass, d.mushy_fraction + d.liquid_fraction);
+      d.solid_fraction += solid;
+      const double from_mushy = std::min(solid, d.mushy_fraction);
+      d.mushy_fraction -= from_mushy;
+      d.liquid_fraction -= solid - from_mushy;
+    }
+  }
+
+  /// Total deficit held by the skins, J (J/m in 2D).
+  double skinEnergy() const {
+    double e = 0.0;
+    for (double s : skin_) e += s;
+    return e;
+  }
+
+ private:
+  /// The surface cell under a fluid particle in wall contact (centre below dx, over the footprint), or -1.
+  long contactCell(const Vec& x) const {
+    if (x[D - 1] >= dx_) return -1;
+    long c = 0;
+    for (int a = D - 2; a >= 0; --a) {
+      const long k = static_cast<long>(std::floor((x[a] + half_[a]) / dx_));
+      if (k < 0 || k >= n_[a]) return -1;
+      c = c * n_[a] + k;
+    }
+    return c;
+  }
+
+  /// Lateral centre of cell c, component a.
+  double cellCentre(long c, int a) const {
+    long k = c;
+    for (int b = 0; b < a; ++b) k /= n_[b];
+    return -half_[a] + (static_cast<double>(k % n_[a]) + 0.5) * dx_;
+  }
+
+  void setState(ParticleSet<D>& ps, std::size_t i) const {
+    const ThermalState s = rule_.state(ps.fields.values(f_.u)[i]);
+    ps.fields.values(f_.T)[i] = s.temperature;
+    ps.fields.values(f_.f)[i] = s.liquid_fraction;
+    ps.fields.values(f_.phase)[i] = static_cast<double>(s.phase);
+  }
+
+  /// Each skin of half a particle's solid goes to the unfrozen contact particle nearest its centre.
+  void anchorFullSkins(ParticleSet<D>& ps) {
+    auto& u = ps.fields.values(f_.u);
+    auto& anc = ps.fields.values(anchored_);
+    const std::size_t nf = ps.fluidCount();
+    const double full = 0.5 * cell_mass_ * latent_;
+    best_.assign(skin_.size(), std::numeric_limits<std::uint32_t>::max());
+    dist_.assign(skin_.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < nf; ++i) {
+      if (ps.frozen[i] || anc[i] != 0.0) continue;
+      const long c = contactCell(ps.x[i]);
+      if (c < 0 || skin_[c] < full) continue;
+      double r2 = ps.x[i][D - 1] * ps.x[i][D - 1];
+      for (int a = 0; a < D - 1; ++a) r2 += std::pow(ps.x[i][a] - cellCentre(c, a), 2);
+      if (r2 < dist_[c]) dist_[c] = r2, best_[c] = static_cast<std::uint32_t>(i);
+    }
+    for (std::size_t c = 0; c < skin_.size(); ++c) {
+      const std::uint32_t i = best_[c];
+      if (i == std::numeric_limits<std::uint32_t>::max()) continue;
+      u[i] -= skin_[c] / ps.m[i] - 0.5 * ps.v[i].squaredNorm();  // its kinetic energy stays as heat
+      skin_[c] = 0.0;
+      ps.v[i].setZero();
+      ps.frozen[i] = 1;
+      anc[i] = 1.0;
+      setState(ps, i);
+    }
+  }
+
+  /// The skin thickness on the top row of substrate particles (centres between -dx and 0).
+  void exportSkin(ParticleSet<D>& ps) const {
+    auto& out = ps.fields.values(skin_field_);
+    const double per_energy = 1.0 / (rho0_ * latent_ * std::pow(dx_, D - 1));
+    for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j) {
+      if (ps.x[j][D - 1] < -dx_) continue;
+      Vec probe = ps.x[j];
+      probe[D - 1] = 0.0;
+      const long c = contactCell(probe);
+      out[j] = c < 0 ? 0.0 : skin_[c] * per_energy;
+    }
+  }
+
+  EnthalpyRule rule_;
+  double latent_, dx_;
+  std::array<double, 2> half_;
+  int n_[2] = {1, 1};
+  double rho0_ = 1.0, cell_mass_ = 1.0;
+  ThermalFields f_;
+  int skin_field_ = -1, anchored_ = -1;
+  std::vector<double> skin_;  ///< deficit below the liquidus held by each surface cell, J (J/m in 2D)
+  std::vector<std::uint32_t> best_;
+  std::vector<double> dist_;
+};
+
+}  // namespace splat

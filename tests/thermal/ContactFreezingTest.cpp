@@ -1,0 +1,139 @@
+// Freezing at the contact, below one particle spacing (issue 11, deliverable 4; docs/validation.md,
+// "Freezing at the contact"): a YSZ liquid layer at 3000 K sliding at 40 m/s over a no-slip 500 K
+// isothermal substrate at the reference resolution dx = 1.5 um, with the coherent-film numerics
+// (CoherentNumerics.h: Wendland C2 at h = 2 dx). Periodic along x, 20 um deep. The Neumann front
+// s = 2 lambda sqrt(alpha_s t) is 1.20, 2.07, 3.79 um at 1, 3, 10 us: 0.8, 1.4 and 2.5 spacings. The
+// frozen thickness is the solid volume per wall length: sum (1 - f) V / W over the particles plus the
+// frozen skin on the substrate (physics/phase/FrozenSkin.h).
+// Both contact-freezing closures must follow it within 10 %, and close the energy budget (|E - E0| below
+// 1 % of the heat the substrate took). The skin must also keep the first row's solid where it formed:
+// the moving solid, sum (1 - f) m |v| / (solid mass x U), at 1 us (the front inside the first row) below
+// 0.1 with the skin; the particle closure carries its solid along (above 0.3), as the impact's lamella
+// tip does (docs/physics-models.md, "Freezing at the contact").
+// Measured (one thread, 2026-12-16), frozen thickness vs Neumann at 1/3/10 us: particle -3.2/-2.9/-1.3 %,
+// skin -1.2/-2.7/-1.2 %; moving solid particle 0.59/0.14/0.07, skin 0.06/0.14/0.07 (from 3 us the front is
+// in the second row, which is not in wall contact and freezes in its particles with either closure);
+// energy 1.0-1.4e-3 of the substrate heat. 18 s each.
+// The DISABLED_ survey adds the study's cubic spline at h = dx on a column at rest (+25 % at 1 us: the
+// first row freezes whole) and the Wendland column at rest.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "../core/CoherentNumerics.h"
+#include "../core/KernelDispatch.h"
+#include "ThermalScenes.h"
+
+namespace splat::thermal {
+namespace {
+
+constexpr double kDx = 1.5e-6, kHeight = 20e-6, kTwall = 500.0, kTliquid = 3000.0, kSpeed = 40.0;
+constexpr double kWidth = 12 * kDx;  // three kernel supports at h = 2 dx
+
+struct FrontRun {
+  double s[3] = {0, 0, 0};      ///< frozen thickness at 1, 3, 10 us, m
+  double exact[3] = {0, 0, 0};  ///< Neumann front, m
+  double moving[3] = {0, 0, 0};  ///< solid mass flux / (solid mass x kSpeed)
+  double budget = 0.0;          ///< worst |E - E0| / substrate heat
+};
+
+FrontRun frontRun(Case c, bool hold, double speed) {
+  FluidBox col;
+  col.min = {-0.5 * kWidth, 0, 0};
+  col.max = {0.5 * kWidth, 0, kHeight};
+  col.temperature = kTliquid;
+  col.velocity = {speed, 0, 0};
+  c.fluid_boxes.push_back(col);
+  c.substrate.enabled = true;
+  c.substrate.thermal = SubstrateThermal::Isothermal;
+  c.substrate.temperature = kTwall;
+  c.substrate.length = kWidth;
+  const Neumann exact{c.material, kTwall, kTliquid};
+  return splat::testing::withCaseKernel<2>(c, [&](auto k) {
+    using K = decltype(k);
+    Scene<2> s = buildScene<2>(c, [&](double r) { return k.W(r); }, k.support());
+    if (hold)
+      for (std::size_t i = 0; i < s.particles.fluidCount(); ++i) s.particles.frozen[i] = 1;
+    SphSolver<2, K> sim(c, std::move(s), [&](CellGrid<2>& g) { g.setPeriodic(0, -0.5 * kWidth, 0.5 * kWidth); });
+    const auto& ps = sim.particles();
+    const double E0 = sim.diagnostics().total_energy;
+    FrontRun r;
+    const double times[3] = {1e-6, 3e-6, 10e-6};
+    for (int n = 0; n < 3; ++n) {
+      runTo(sim, times[n]);
+      const auto& f = ps.fields.values(ps.fields.find("LiquidFraction"));
+      double solid = 0.0, solid_mass = 0.0, flux = 0.0;
+      for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+        solid += (1.0 - f[i]) * ps.m[i] / c.material.density;
+        solid_mass += (1.0 - f[i]) * ps.m[i];
+        flux += (1.0 - f[i]) * ps.m[i] * ps.v[i].norm();
+      }
+      const int skin = ps.fields.find("FrozenSkin");
+      if (skin >= 0)
+        for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j) {
+          solid += ps.fields.values(skin)[j] * kDx;
+          solid_mass += ps.fields.values(skin)[j] * kDx * c.material.density;
+        }
+      r.s[n] = solid / kWidth;
+      r.exact[n] = exact.front(times[n]);
+      r.moving[n] = speed > 0 && solid_mass > 0 ? flux / (solid_mass * speed) : 0.0;
+      const Diagnostics d = sim.diagnostics();
+      r.budget = std::max(r.budget, std::abs(d.total_energy - E0) / d.substrate_heat);
+      std::printf("  t = %4.1f us: frozen %.3f um, Neumann %.3f um (%+.1f %%), moving solid %.3f, energy %.2e of the "
+                  "substrate heat\n",
+                  1e6 * times[n], 1e6 * r.s[n], 1e6 * r.exact[n], 100 * (r.s[n] / r.exact[n] - 1), r.moving[n],
+                  std::abs(d.total_energy - E0) / d.substrate_heat);
+    }
+    return r;
+  });
+}
+
+/// The sliding layer's case: heat and the enthalpy rule, the coherent-film hydrodynamics, c0 = 800 m/s.
+Case slidingCase(ContactFreezing closure) {
+  Case c = heatOnlyCase(kDx);
+  c.physics.phase = PhaseModelType::Enthalpy;
+  c.physics.solid_is_wall = true;
+  c.physics.solid_pressure = SolidPressure::Extrapolated;
+  c.physics.contact_freezing = closure;
+  c.numerics.sound_speed = 800;
+  splat::testing::useCoherentFilmNumerics(c);
+  c.substrate.condition = WallCondition::NoSlip;
+  return c;
+}
+
+TEST(ContactFreezing, SlidingLayerFollowsNeumannWithParticleClosure) {
+  const FrontRun r = frontRun(slidingCase(ContactFreezing::Particle), false, kSpeed);
+  for (int n = 0; n < 3; ++n) EXPECT_NEAR(r.s[n] / r.exact[n], 1.0, 0.10) << "sample " << n;
+  EXPECT_GT(r.moving[0], 0.30) << "the particle closure's solid slides with the particles that formed it";
+  EXPECT_LT(r.budget, 0.01);
+}
+
+TEST(ContactFreezing, SlidingLayerFollowsNeumannWithSkinThatStays) {
+  const FrontRun r = frontRun(slidingCase(ContactFreezing::Skin), false, kSpeed);
+  for (int n = 0; n < 3; ++n) EXPECT_NEAR(r.s[n] / r.exact[n], 1.0, 0.10) << "sample " << n;
+  EXPECT_LT(r.moving[0], 0.10) << "the first row's solid must stay where it formed";
+  EXPECT_LT(r.budget, 0.01);
+}
+
+TEST(ContactFreezing, DISABLED_Survey) {
+  for (int kern = 0; kern < 2; ++kern) {
+    Case c = heatOnlyCase(kDx);
+    c.physics.phase = PhaseModelType::Enthalpy;
+    if (kern == 1) {
+      c.numerics.kernel = KernelType::WendlandC2;
+      c.numerics.smoothing_ratio = 2.0;
+    }
+    std::printf("%s h/dx %.1f, column at rest\n", kern ? "wendland_c2" : "cubic_spline", c.numerics.smoothing_ratio);
+    frontRun(c, true, 0.0);
+  }
+  for (auto slip : {WallCondition::NoSlip, WallCondition::FreeSlip}) {
+    Case c = slidingCase(ContactFreezing::Particle);
+    c.substrate.condition = slip;
+    std::printf("sliding, particle closure, %s\n", slip == WallCondition::NoSlip ? "no slip" : "free slip");
+    frontRun(c, false, kSpeed);
+  }
+}
+
+}  // namespace
+}  // namespace splat::thermal
