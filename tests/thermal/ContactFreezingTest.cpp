@@ -6,14 +6,13 @@
 // frozen thickness is the solid volume per wall length: sum (1 - f) V / W over the particles plus the
 // frozen skin on the substrate (physics/phase/FrozenSkin.h).
 // Both contact-freezing closures must follow it within 10 %, and close the energy budget (|E - E0| below
-// 1 % of the heat the substrate took). The skin must also keep the first row's solid where it formed:
-// the moving solid, sum (1 - f) m |v| / (solid mass x U), at 1 us (the front inside the first row) below
-// 0.1 with the skin; the particle closure carries its solid along (above 0.3), as the impact's lamella
-// tip does (docs/physics-models.md, "Freezing at the contact").
+// 1 % of the heat the substrate took). The skin must also keep the solid where it formed: the moving
+// solid, sum (1 - f) m |v| / (solid mass x U), below 0.05 at every sample; the particle closure carries
+// its solid along (above 0.3 at 1 us, the front inside the first row), as the impact's lamella tip does
+// (docs/physics-models.md, "Freezing at the contact").
 // Measured (one thread, 2026-12-16), frozen thickness vs Neumann at 1/3/10 us: particle -3.2/-2.9/-1.3 %,
-// skin -1.2/-2.7/-1.2 %; moving solid particle 0.59/0.14/0.07, skin 0.06/0.14/0.07 (from 3 us the front is
-// in the second row, which is not in wall contact and freezes in its particles with either closure);
-// energy 1.0-1.4e-3 of the substrate heat. 18 s each.
+// skin -1.2/-2.2/-0.8 %; moving solid particle 0.59/0.14/0.07, skin 0.000/0.001/0.006; energy
+// 1.0-1.4e-3 of the substrate heat. 18 s each.
 // The DISABLED_ survey adds the study's cubic spline at h = dx on a column at rest (+25 % at 1 us: the
 // first row freezes whole) and the Wendland column at rest.
 #include <gtest/gtest.h>
@@ -32,10 +31,10 @@ constexpr double kDx = 1.5e-6, kHeight = 20e-6, kTwall = 500.0, kTliquid = 3000.
 constexpr double kWidth = 12 * kDx;  // three kernel supports at h = 2 dx
 
 struct FrontRun {
-  double s[3] = {0, 0, 0};      ///< frozen thickness at 1, 3, 10 us, m
-  double exact[3] = {0, 0, 0};  ///< Neumann front, m
+  double s[3] = {0, 0, 0};       ///< frozen thickness at 1, 3, 10 us, m
+  double exact[3] = {0, 0, 0};   ///< Neumann front, m
   double moving[3] = {0, 0, 0};  ///< solid mass flux / (solid mass x kSpeed)
-  double budget = 0.0;          ///< worst |E - E0| / substrate heat
+  double budget = 0.0;           ///< worst |E - E0| / substrate heat
 };
 
 FrontRun frontRun(Case c, bool hold, double speed) {
@@ -52,10 +51,12 @@ FrontRun frontRun(Case c, bool hold, double speed) {
   const Neumann exact{c.material, kTwall, kTliquid};
   return splat::testing::withCaseKernel<2>(c, [&](auto k) {
     using K = decltype(k);
-    Scene<2> s = buildScene<2>(c, [&](double r) { return k.W(r); }, k.support());
+    Scene<2> s = buildScene<2>(
+        c, [&](double r) { return k.W(r); }, k.support());
     if (hold)
       for (std::size_t i = 0; i < s.particles.fluidCount(); ++i) s.particles.frozen[i] = 1;
-    SphSolver<2, K> sim(c, std::move(s), [&](CellGrid<2>& g) { g.setPeriodic(0, -0.5 * kWidth, 0.5 * kWidth); });
+    SphSolver<2, K> sim(c, std::move(s),
+                        [&](CellGrid<2>& g) { g.setPeriodic(0, -0.5 * kWidth, 0.5 * kWidth); });
     const auto& ps = sim.particles();
     const double E0 = sim.diagnostics().total_energy;
     FrontRun r;
@@ -78,12 +79,17 @@ FrontRun frontRun(Case c, bool hold, double speed) {
       r.s[n] = solid / kWidth;
       r.exact[n] = exact.front(times[n]);
       r.moving[n] = speed > 0 && solid_mass > 0 ? flux / (solid_mass * speed) : 0.0;
+      double pf = 0.0, pl = 0.0;
+      for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+        (ps.frozen[i] ? pf : pl) = std::max(ps.frozen[i] ? pf : pl, std::abs(ps.p[i]));
+      if (pl > 0) r.frozen_p = std::max(r.frozen_p, pf / pl);
       const Diagnostics d = sim.diagnostics();
       r.budget = std::max(r.budget, std::abs(d.total_energy - E0) / d.substrate_heat);
-      std::printf("  t = %4.1f us: frozen %.3f um, Neumann %.3f um (%+.1f %%), moving solid %.3f, energy %.2e of the "
-                  "substrate heat\n",
-                  1e6 * times[n], 1e6 * r.s[n], 1e6 * r.exact[n], 100 * (r.s[n] / r.exact[n] - 1), r.moving[n],
-                  std::abs(d.total_energy - E0) / d.substrate_heat);
+      std::printf(
+          "  t = %4.1f us: frozen %.3f um, Neumann %.3f um (%+.1f %%), moving solid %.3f, energy %.2e of the "
+          "substrate heat\n",
+          1e6 * times[n], 1e6 * r.s[n], 1e6 * r.exact[n], 100 * (r.s[n] / r.exact[n] - 1), r.moving[n],
+          std::abs(d.total_energy - E0) / d.substrate_heat);
     }
     return r;
   });
@@ -106,13 +112,17 @@ TEST(ContactFreezing, SlidingLayerFollowsNeumannWithParticleClosure) {
   const FrontRun r = frontRun(slidingCase(ContactFreezing::Particle), false, kSpeed);
   for (int n = 0; n < 3; ++n) EXPECT_NEAR(r.s[n] / r.exact[n], 1.0, 0.10) << "sample " << n;
   EXPECT_GT(r.moving[0], 0.30) << "the particle closure's solid slides with the particles that formed it";
+  EXPECT_LE(r.frozen_p, 1.0 + 1e-12)
+      << "solid_pressure = extrapolated: a frozen particle's p is a mean of the liquid's";
   EXPECT_LT(r.budget, 0.01);
 }
 
 TEST(ContactFreezing, SlidingLayerFollowsNeumannWithSkinThatStays) {
   const FrontRun r = frontRun(slidingCase(ContactFreezing::Skin), false, kSpeed);
-  for (int n = 0; n < 3; ++n) EXPECT_NEAR(r.s[n] / r.exact[n], 1.0, 0.10) << "sample " << n;
-  EXPECT_LT(r.moving[0], 0.10) << "the first row's solid must stay where it formed";
+  for (int n = 0; n < 3; ++n) {
+    EXPECT_NEAR(r.s[n] / r.exact[n], 1.0, 0.10) << "sample " << n;
+    EXPECT_LT(r.moving[n], 0.05) << "sample " << n << ": the solid must stay where it formed";
+  }
   EXPECT_LT(r.budget, 0.01);
 }
 
@@ -124,7 +134,8 @@ TEST(ContactFreezing, DISABLED_Survey) {
       c.numerics.kernel = KernelType::WendlandC2;
       c.numerics.smoothing_ratio = 2.0;
     }
-    std::printf("%s h/dx %.1f, column at rest\n", kern ? "wendland_c2" : "cubic_spline", c.numerics.smoothing_ratio);
+    std::printf("%s h/dx %.1f, column at rest\n", kern ? "wendland_c2" : "cubic_spline",
+                c.numerics.smoothing_ratio);
     frontRun(c, true, 0.0);
   }
   for (auto slip : {WallCondition::NoSlip, WallCondition::FreeSlip}) {

@@ -99,6 +99,15 @@ TEST(CaseReader, CrossKeyChecks) {
             std::string::npos);
   EXPECT_EQ(errorOf("[numerics]\npressure_term = \"tensile_control\"\nshifting = \"delta_plus\"\n"), "");
   EXPECT_NE(errorOf("[numerics]\nshifting = \"fickian\"\n").find("delta_plus"), std::string::npos);
+  // The frozen skin banks what the conduction takes below the liquidus: it needs both, and the substrate.
+  EXPECT_EQ(errorOf("[physics]\ncontact_freezing = \"skin\"\n"), "");
+  EXPECT_NE(
+      errorOf("[physics]\ncontact_freezing = \"skin\"\nphase = \"none\"\n").find("physics.contact_freezing"),
+      std::string::npos);
+  EXPECT_NE(errorOf("[physics]\ncontact_freezing = \"skin\"\n[substrate]\nthermal = \"conducting\"\n")
+                .find("isothermal"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[physics]\nsolid_pressure = \"mirrored\"\n").find("extrapolated"), std::string::npos);
 }
 
 TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {

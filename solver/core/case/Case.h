@@ -116,9 +116,9 @@ struct PhysicsSpec {
   double artificial_heat_beta = 1.0;   ///< beta_Pi of Eq. 7
   bool viscous_heating = true;
   PhaseModelType phase = PhaseModelType::Enthalpy;
-  bool solid_is_wall = true;            ///< solid particles stop and act as wall
+  bool solid_is_wall = true;                          ///< solid particles stop and act as wall
   SolidPressure solid_pressure = SolidPressure::Own;  ///< a frozen particle's pressure (AdamiWalls.h)
-  double mushy_viscosity_factor = 1.0;  ///< mu multiplier at f = 0 in the mushy ramp (1: off)
+  double mushy_viscosity_factor = 1.0;                ///< mu multiplier at f = 0 in the mushy ramp (1: off)
   ContactFreezing contact_freezing = ContactFreezing::Particle;  ///< physics/phase/FrozenSkin.h
   SurfaceTensionModel surface_tension = SurfaceTensionModel::None;
   LjEpsilonSource lj_epsilon_source = LjEpsilonSource::Calibrated;

@@ -32,7 +32,8 @@ std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
     models.push_back(std::make_unique<ContinuumSurfaceForce<D, K>>(c));
   if (c.physics.heat != HeatModel::None) models.push_back(std::make_unique<EnergyEquation<D, K>>(c));
   // The frozen skin banks what the energy kick took below the liquidus: after the energy equation.
-  if (c.physics.contact_freezing == ContactFreezing::Skin) models.push_back(std::make_unique<FrozenSkin<D, K>>(c));
+  if (c.physics.contact_freezing == ContactFreezing::Skin)
+    models.push_back(std::make_unique<FrozenSkin<D, K>>(c));
   return models;
 }
 

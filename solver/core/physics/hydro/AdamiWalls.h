@@ -46,7 +46,8 @@ class AdamiWalls {
   /// density from the inverse EOS. Their own continuity density would integrate the shear of the liquid
   /// sliding over them as compression: measured up to 1e8 Pa in a frozen row under a 45 deg lamella,
   /// against +-2e6 Pa in the sliding film, enough to lift the film off.
-  void extrapolateFrozen(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, const TaitEos& eos) const {
+  void extrapolateFrozen(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel,
+                         const TaitEos& eos) const {
     loop.forEachFluid([&](std::size_t i) {
       if (!ps.frozen[i]) return;
       double sw = 0.0, sp = 0.0;

@@ -17,10 +17,12 @@
 // half a particle's mass (the front has passed a first-row particle's centre, z = dx/2), the unfrozen
 // contact particle nearest the cell's centre takes the skin (u -= E_c / m: liquid fraction 1/2) and
 // stops there for good (anchored: particles.frozen, velocity 0 and its kinetic energy to heat as for
-// any freezing; released only if it melts completely). From then on its own enthalpy carries the front
-// on, as in a column at rest, and so does the particle above it. Energy: the skins' deficit counts in
-// Diagnostics.internal_energy and their solid mass in solid_fraction, so the budget stays closed.
-// Exported: "FrozenSkin" on the substrate's top row, the skin thickness E_c / (rho0 L dx^(D-1)), m.
+// any freezing; released only if it melts completely). The cell's frozen layer then reaches that
+// particle's top, and the particles less than dx above it are the cell's contact particles: the next
+// half particle of solid banks in the same skin, so the front stays in the cell row after row. Energy: the
+// skins' deficit counts in Diagnostics.internal_energy and their solid mass in solid_fraction, so the budget
+// stays closed. Exported: "FrozenSkin" on the substrate's top row, the skin thickness E_c / (rho0 L
+// dx^(D-1)), m.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -47,7 +49,8 @@ class FrozenSkin final : public PhysicsModel<D, K> {
         latent_(c.material.latent_heat),
         dx_(c.numerics.spacing),
         half_(substrateHalfExtent(c)) {
-    for (int a = 0; a < D - 1; ++a) n_[a] = std::max(1, static_cast<int>(std::ceil(2.0 * half_[a] / dx_ - 1e-9)));
+    for (int a = 0; a < D - 1; ++a)
+      n_[a] = std::max(1, static_cast<int>(std::ceil(2.0 * half_[a] / dx_ - 1e-9)));
   }
 
   std::string name() const override { return "phase/frozen_skin"; }
@@ -60,6 +63,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     std::size_t cells = 1;
     for (int a = 0; a < D - 1; ++a) cells *= static_cast<std::size_t>(n_[a]);
     skin_.assign(cells, 0.0);
+    top_.assign(cells, 0.0);
     rho0_ = ctx.eos.rho0();
     cell_mass_ = rho0_ * std::pow(dx_, D);  // a lattice particle's mass
   }
@@ -110,9 +114,8 @@ class FrozenSkin final : public PhysicsModel<D, K> {
   }
 
  private:
-  /// The surface cell under a fluid particle in wall contact (centre below dx, over the footprint), or -1.
-  long contactCell(const Vec& x) const {
-    if (x[D - 1] >= dx_) return -1;
+  /// The surface cell under x (over the footprint), or -1.
+  long cellOf(const Vec& x) const {
     long c = 0;
     for (int a = D - 2; a >= 0; --a) {
       const long k = static_cast<long>(std::floor((x[a] + half_[a]) / dx_));
@@ -120,6 +123,13 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       c = c * n_[a] + k;
     }
     return c;
+  }
+
+  /// The cell of a fluid particle in contact with its frozen layer (centre less than dx above the
+  /// layer's top: the substrate, or the particles anchored in that cell), or -1.
+  long contactCell(const Vec& x) const {
+    const long c = cellOf(x);
+    return c >= 0 && x[D - 1] < top_[c] + dx_ ? c : -1;
   }
 
   /// Lateral centre of cell c, component a.
@@ -148,7 +158,8 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       if (ps.frozen[i] || anc[i] != 0.0) continue;
       const long c = contactCell(ps.x[i]);
       if (c < 0 || skin_[c] < full) continue;
-      double r2 = ps.x[i][D - 1] * ps.x[i][D - 1];
+      const double dz = ps.x[i][D - 1] - (top_[c] + 0.5 * dx_);
+      double r2 = dz * dz;
       for (int a = 0; a < D - 1; ++a) r2 += std::pow(ps.x[i][a] - cellCentre(c, a), 2);
       if (r2 < dist_[c]) dist_[c] = r2, best_[c] = static_cast<std::uint32_t>(i);
     }
@@ -161,6 +172,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       ps.frozen[i] = 1;
       anc[i] = 1.0;
       setState(ps, i);
+      top_[c] = std::max(top_[c], ps.x[i][D - 1] + 0.5 * dx_);
     }
   }
 
@@ -170,9 +182,8 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     const double per_energy = 1.0 / (rho0_ * latent_ * std::pow(dx_, D - 1));
     for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j) {
       if (ps.x[j][D - 1] < -dx_) continue;
-      Vec probe = ps.x[j];
-      probe[D - 1] = 0.0;
-      const long c = contactCell(probe);
+      const Vec& probe = ps.x[j];
+      const long c = cellOf(probe);
       out[j] = c < 0 ? 0.0 : skin_[c] * per_energy;
     }
   }
@@ -185,6 +196,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
   ThermalFields f_;
   int skin_field_ = -1, anchored_ = -1;
   std::vector<double> skin_;  ///< deficit below the liquidus held by each surface cell, J (J/m in 2D)
+  std::vector<double> top_;   ///< top of each cell's frozen layer (its highest anchored particle + dx/2), m
   std::vector<std::uint32_t> best_;
   std::vector<double> dist_;
 };
