@@ -120,6 +120,7 @@ struct PhysicsSpec {
   SolidPressure solid_pressure = SolidPressure::Own;  ///< a frozen particle's pressure (AdamiWalls.h)
   double mushy_viscosity_factor = 1.0;                ///< mu multiplier at f = 0 in the mushy ramp (1: off)
   ContactFreezing contact_freezing = ContactFreezing::Particle;  ///< physics/phase/FrozenSkin.h
+  double skin_anchor_fraction = 1.0;  ///< a particle's solid a skin holds before a particle takes it
   SurfaceTensionModel surface_tension = SurfaceTensionModel::None;
   LjEpsilonSource lj_epsilon_source = LjEpsilonSource::Calibrated;
   double lj_epsilon = 0.0;              ///< J, when lj_epsilon_source = direct

@@ -281,8 +281,15 @@ Schema<Case> makeCaseSchema() {
       {"particle", "skin"},
       "where the solid a liquid forms on the substrate stays: in the particle that forms it (particle: a "
       "particle sliding over the wall keeps freezing as it slides) or on the substrate under it (skin: a "
-      "frozen skin that stays where it formed and turns the particle over it solid at half a particle's "
-      "volume; needs physics.phase = \"enthalpy\" and an isothermal substrate)");
+      "frozen skin that stays where it formed and turns the particle over it solid once it holds a "
+      "particle's solid; needs physics.phase = \"enthalpy\" and an isothermal substrate)");
+  s.number(
+      "physics.skin_anchor_fraction", [](C& c) -> double& { return c.physics.skin_anchor_fraction; }, "",
+      "contact_freezing = \"skin\": the solid, as a fraction of a particle's mass, a skin cell holds before "
+      "the contact particle over it takes it and stops (1: the skin becomes a solid particle; 0.5: the front "
+      "has "
+      "passed the particle's centre, and the particle holds still while half liquid)",
+      0.05, 1);
   s.enumeration<SurfaceTensionModel>(
       "physics.surface_tension", [](C& c) -> SurfaceTensionModel& { return c.physics.surface_tension; },
       {"none", "lennard_jones", "pairwise_cosine", "csf"},

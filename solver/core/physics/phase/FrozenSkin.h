@@ -14,15 +14,15 @@
 // unfrozen fluid particle in wall contact whose energy drops below the liquidus u_l = c_s T_m + L (the
 // heat the wall conduction takes from it, EnergyEquation.h) keeps u_l; the deficit m (u_l - u) goes into
 // the skin of the cell under it (E_c, J; J/m in 2D). The skin's solid mass is E_c / L. Once it holds
-// half a particle's mass (the front has passed a first-row particle's centre, z = dx/2), the unfrozen
-// contact particle nearest the cell's centre takes the skin (u -= E_c / m: liquid fraction 1/2) and
-// stops there for good (anchored: particles.frozen, velocity 0 and its kinetic energy to heat as for
-// any freezing; released only if it melts completely). The cell's frozen layer then reaches that
-// particle's top, and the particles less than dx above it are the cell's contact particles: the next
-// half particle of solid banks in the same skin, so the front stays in the cell row after row. Energy: the
-// skins' deficit counts in Diagnostics.internal_energy and their solid mass in solid_fraction, so the budget
-// stays closed. Exported: "FrozenSkin" on the substrate's top row, the skin thickness E_c / (rho0 L
-// dx^(D-1)), m.
+// physics.skin_anchor_fraction of a particle's mass (default 1: the skin is a particle's worth of solid;
+// 0.5: the front has passed a first-row centre), the unfrozen contact particle nearest the cell's centre
+// takes the skin (u -= E_c / m) and stops there for good (anchored: particles.frozen, velocity 0 and its
+// kinetic energy to heat as for any freezing; released only if it melts completely). The cell's frozen
+// layer then reaches that particle's top, and the particles less than dx above it are the cell's contact
+// particles: the next skin banks in the same cell, so the front stays in the cell row after row. Energy:
+// the skins' deficit counts in Diagnostics.internal_energy and their solid mass in solid_fraction, so the
+// budget stays closed. Exported: "FrozenSkin" on the substrate's top row, the skin thickness
+// E_c / (rho0 L dx^(D-1)), m.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -48,6 +48,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       : rule_(EnthalpyRule::of(c.material, true)),
         latent_(c.material.latent_heat),
         dx_(c.numerics.spacing),
+        anchor_(c.physics.skin_anchor_fraction),
         half_(substrateHalfExtent(c)) {
     for (int a = 0; a < D - 1; ++a)
       n_[a] = std::max(1, static_cast<int>(std::ceil(2.0 * half_[a] / dx_ - 1e-9)));
@@ -86,7 +87,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       u[i] = ul;
       setState(ps, i);
       ps.fields.values(f_.phase)[i] = static_cast<double>(Phase::Liquid);  // f = 1: its solid is the skin
-      any_full = any_full || skin_[c] >= 0.5 * cell_mass_ * latent_;
+      any_full = any_full || skin_[c] >= anchor_ * cell_mass_ * latent_;
     }
     if (any_full) anchorFullSkins(ps);
   }
@@ -151,7 +152,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     auto& u = ps.fields.values(f_.u);
     auto& anc = ps.fields.values(anchored_);
     const std::size_t nf = ps.fluidCount();
-    const double full = 0.5 * cell_mass_ * latent_;
+    const double full = anchor_ * cell_mass_ * latent_;
     best_.assign(skin_.size(), std::numeric_limits<std::uint32_t>::max());
     dist_.assign(skin_.size(), std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < nf; ++i) {
@@ -190,6 +191,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
 
   EnthalpyRule rule_;
   double latent_, dx_;
+  double anchor_;  ///< solid fraction of a particle a skin reaches before a particle takes it
   std::array<double, 2> half_;
   int n_[2] = {1, 1};
   double rho0_ = 1.0, cell_mass_ = 1.0;
