@@ -107,13 +107,6 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     }
   }
 
-  /// Total deficit held by the skins, J (J/m in 2D).
-  double skinEnergy() const {
-    double e = 0.0;
-    for (double s : skin_) e += s;
-    return e;
-  }
-
  private:
   /// The surface cell under x (over the footprint), or -1.
   long cellOf(const Vec& x) const {
@@ -147,7 +140,8 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     ps.fields.values(f_.phase)[i] = static_cast<double>(s.phase);
   }
 
-  /// Each skin of half a particle's solid goes to the unfrozen contact particle nearest its centre.
+  /// Each full skin (skin_anchor_fraction of a particle's solid) goes to the unfrozen contact particle
+  /// nearest the centre of its cell's next row.
   void anchorFullSkins(ParticleSet<D>& ps) {
     auto& u = ps.fields.values(f_.u);
     auto& anc = ps.fields.values(anchored_);
