@@ -1,11 +1,12 @@
 """Side views of 2D impact runs, fluid coloured by liquid fraction, the frozen skin on the substrate.
 
-pvpython scripts/plot_freezing_runs.py OUT.png LABEL:RUN_DIR:TIME_US [...] [--x=X0,X1] [--z=Z0,Z1]
+pvpython scripts/plot_freezing_runs.py OUT.png LABEL:RUN_DIR:TIME_US [...] [--x=X0,X1] [--z=Z0,Z1] [--plan]
 
 One panel per LABEL:RUN_DIR:TIME_US (the frame of RUN_DIR/frames nearest TIME_US, microseconds). Dark
 particles are solid (liquid fraction 0); the green marks under the fluid are substrate cells holding a
 frozen skin (physics.contact_freezing = "skin", the FrozenSkin array). Needs matplotlib
-(python3-matplotlib, installed by scripts/setup.sh). docs/physics-models.md, "Freezing at the contact".
+(python3-matplotlib, installed by scripts/setup.sh). --plan: a 3D run seen from above (x-y; --z then
+limits y), the fluid drawn top-down so the uppermost particle shows. docs/physics-models.md, "Freezing at the contact".
 """
 import glob
 import re
@@ -30,8 +31,11 @@ def frame_near(run_dir, t_us):
 
 
 def main(argv):
-    xl, zl, specs = (-350.0, 850.0), (-3.0, 40.0), []
+    xl, zl, specs, plan = (-350.0, 850.0), (-3.0, 40.0), [], False
     for a in argv[2:]:
+        if a == "--plan":
+            plan = True
+            continue
         if a.startswith("--x="):
             xl = tuple(float(v) for v in a[4:].split(","))
         elif a.startswith("--z="):
@@ -53,6 +57,15 @@ def main(argv):
         x = vtk_to_numpy(pd.GetPoints().GetData()) * 1e6
         arr = lambda n: vtk_to_numpy(pd.GetPointData().GetArray(n)) if pd.GetPointData().GetArray(n) else None
         fluid = arr("Kind") == 0
+        if plan:
+            order = fluid.nonzero()[0][x[fluid, 2].argsort()]  # lowest first: the top of the splat is drawn last
+            sc = ax.scatter(x[order, 0], x[order, 1], s=1.0, c=arr("LiquidFraction")[order], cmap="plasma", vmin=0, vmax=1)
+            ax.set_aspect("equal")
+            ax.set_xlim(*xl)
+            ax.set_ylim(*zl)
+            ax.set_title("%s, t = %.1f us (seen from above)" % (label, t), fontsize=8)
+            ax.tick_params(labelsize=7)
+            continue
         sc = ax.scatter(x[fluid, 0], x[fluid, 2], s=0.6, c=arr("LiquidFraction")[fluid], cmap="plasma", vmin=0, vmax=1)
         top = (~fluid) & (x[:, 2] > -1.5)
         ax.scatter(x[top, 0], 0 * x[top, 0] - 1.0, s=0.4, c="0.75")
