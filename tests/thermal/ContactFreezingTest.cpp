@@ -81,9 +81,11 @@ FrontRun frontRun(Case c, bool hold, double speed) {
       r.s[n] = solid / kWidth;
       r.exact[n] = exact.front(times[n]);
       r.moving[n] = speed > 0 && solid_mass > 0 ? flux / (solid_mass * speed) : 0.0;
-      double pf = 0.0, pl = 0.0;
-      for (std::size_t i = 0; i < ps.fluidCount(); ++i)
-        (ps.frozen[i] ? pf : pl) = std::max(ps.frozen[i] ? pf : pl, std::abs(ps.p[i]));
+      double pf = 0.0, pl = 0.0;  // largest |p| of the frozen and of the moving particles
+      for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+        double& worst = ps.frozen[i] ? pf : pl;
+        worst = std::max(worst, std::abs(ps.p[i]));
+      }
       if (pl > 0) r.frozen_p = std::max(r.frozen_p, pf / pl);
       const Diagnostics d = sim.diagnostics();
       r.budget = std::max(r.budget, std::abs(d.total_energy - E0) / d.substrate_heat);

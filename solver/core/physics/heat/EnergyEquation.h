@@ -138,23 +138,12 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   }
 
   void updateStates(ParticleSet<D>& ps) {
-    auto& T = ps.fields.values(f_.T);
-    auto& fl = ps.fields.values(f_.f);
-    auto& ph = ps.fields.values(f_.phase);
     const auto& u = ps.fields.values(f_.u);
     const long nf = static_cast<long>(ps.fluidCount());
-    forEachParticle(0, nf, [&](std::size_t i) {
-      const ThermalState s = rule_.state(u[i]);
-      T[i] = s.temperature;
-      fl[i] = s.liquid_fraction;
-      ph[i] = static_cast<double>(s.phase);
-    });
+    forEachParticle(0, nf, [&](std::size_t i) { f_.setState(ps, i, rule_.state(u[i])); });
     if (conducting_)
-      for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j) {
-        T[j] = u[j] / sub_.specific_heat;
-        fl[j] = 0.0;
-        ph[j] = static_cast<double>(Phase::Solid);
-      }
+      for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j)
+        f_.setState(ps, j, {u[j] / sub_.specific_heat, 0.0, Phase::Solid});
   }
 
   /// |div v| -> q_i of Eq. 7 for every fluid particle (walls mirror the fluid particle they face).

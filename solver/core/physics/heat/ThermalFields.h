@@ -2,6 +2,7 @@
 // Indices of the per-particle thermal fields, shared by the heat, phase and surface models.
 // Exported names follow the frame contract (docs/output-format.md).
 #include "particles/ParticleSet.h"
+#include "physics/phase/EnthalpyRule.h"
 
 namespace splat {
 
@@ -24,6 +25,14 @@ struct ThermalFields {
     t.wall_heat = ps.addField("WallHeatRate", 0.0, 1, ArrayType::Float64, false);
     return t;
   }
+  /// Writes particle i's thermal state (T, f, Phase) from the enthalpy rule's answer.
+  template <int D>
+  void setState(ParticleSet<D>& ps, std::size_t i, const ThermalState& s) const {
+    ps.fields.values(T)[i] = s.temperature;
+    ps.fields.values(f)[i] = s.liquid_fraction;
+    ps.fields.values(phase)[i] = static_cast<double>(s.phase);
+  }
+
   /// The indices of fields another model registered already (-1 where absent).
   template <int D>
   static ThermalFields find(const ParticleSet<D>& ps) {

@@ -50,7 +50,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
         quiet_time_(c.physics.quiescent_duration),
         eject_(c.physics.freeze_ejecta && c.substrate.enabled && c.droplet.enabled),
         half_(substrateHalfExtent(c)),
-        top_(c.physics.ejecta_height_ratio * c.droplet.diameter) {}
+        top_(c.physics.ejecta_height_ratio * c.droplet.diameter),
+        skin_(c.physics.contact_freezing == ContactFreezing::Skin) {}
 
   bool hydrodynamicsStopped(const Context& ctx) const override {
     if (!heat_) return false;  // without a thermal limit there would be no dt at all
@@ -96,7 +97,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
       if (frozen_at_ >= 0 && eject_) markDetached(ctx);
     }
     const bool all = frozen_at_ >= 0;
-    if (anchored_ < 0) anchored_ = ps.fields.find("Anchored");  // FrozenSkin.h registers it after us
+    if (skin_ && anchored_ < 0) anchored_ = ps.fields.find("Anchored");  // FrozenSkin.h registers it after us
     const double* anc = anchored_ >= 0 ? ps.fields.values(anchored_).data() : nullptr;
     forEachParticle(0, nf, [&](std::size_t i) {
       // A particle the frozen skin anchored holds still while mushy (FrozenSkin.h).
@@ -177,7 +178,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   std::array<double, 2> half_;  ///< the substrate's lateral half sizes (scene/SubstrateSlab.h)
   double top_;
   int ejected_ = -1;
-  int anchored_ = -1;  ///< FrozenSkin.h's anchored flag, when that model runs
+  bool skin_;          ///< the frozen skin runs (FrozenSkin.h): its anchored particles hold still
+  int anchored_ = -1;  ///< FrozenSkin.h's anchored flag
   ThermalFields f_;
 };
 

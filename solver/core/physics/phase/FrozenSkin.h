@@ -85,8 +85,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       if (c < 0) continue;
       skin_[c] += ps.m[i] * (ul - u[i]);
       u[i] = ul;
-      setState(ps, i);
-      ps.fields.values(f_.phase)[i] = static_cast<double>(Phase::Liquid);  // f = 1: its solid is the skin
+      f_.setState(ps, i, {rule_.temperature(ul), 1.0, Phase::Liquid});  // f = 1: its solid is the skin
       any_full = any_full || skin_[c] >= anchor_ * cell_mass_ * latent_;
     }
     if (any_full) anchorFullSkins(ps);
@@ -133,13 +132,6 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     return -half_[a] + (static_cast<double>(k % n_[a]) + 0.5) * dx_;
   }
 
-  void setState(ParticleSet<D>& ps, std::size_t i) const {
-    const ThermalState s = rule_.state(ps.fields.values(f_.u)[i]);
-    ps.fields.values(f_.T)[i] = s.temperature;
-    ps.fields.values(f_.f)[i] = s.liquid_fraction;
-    ps.fields.values(f_.phase)[i] = static_cast<double>(s.phase);
-  }
-
   /// Each full skin (skin_anchor_fraction of a particle's solid) goes to the unfrozen contact particle
   /// nearest the centre of its cell's next row.
   void anchorFullSkins(ParticleSet<D>& ps) {
@@ -166,7 +158,7 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       ps.v[i].setZero();
       ps.frozen[i] = 1;
       anc[i] = 1.0;
-      setState(ps, i);
+      f_.setState(ps, i, rule_.state(u[i]));
       top_[c] = std::max(top_[c], ps.x[i][D - 1] + 0.5 * dx_);
     }
   }
