@@ -211,13 +211,16 @@ struct DropConfig {
   DensityModel density;
   KernelType kernel;
   double smoothing_ratio;
+  PressureTerm pressure = PressureTerm::Symmetric;
 };
 class EllipticalDropSurvey : public ::testing::TestWithParam<DropConfig> {};
 
 TEST_P(EllipticalDropSurvey, DISABLED_SemiAxesAndTips) {
   const DropConfig dc = GetParam();
-  const Case c =
-      dropCase([&](Case& k) { testing::useSurveyNumerics(k, dc.density, dc.kernel, dc.smoothing_ratio); });
+  const Case c = dropCase([&](Case& k) {
+    testing::useSurveyNumerics(k, dc.density, dc.kernel, dc.smoothing_ratio);
+    k.numerics.pressure_term = dc.pressure;
+  });
   expectEllipse(runDropCase(c, dc.name), dc.name, c.numerics.shifting != ShiftingModel::None);
 }
 
@@ -229,7 +232,9 @@ INSTANTIATE_TEST_SUITE_P(
         DropConfig{"SummationCubicH10", DensityModel::Summation, KernelType::CubicSpline, 1.0},
         DropConfig{"ContinuityWendlandC2h13", DensityModel::Continuity, KernelType::WendlandC2, 1.3},
         DropConfig{"ContinuityWendlandC2h15", DensityModel::Continuity, KernelType::WendlandC2, 1.5},
-        DropConfig{"ContinuityCubicH10", DensityModel::Continuity, KernelType::CubicSpline, 1.0}),
+        DropConfig{"ContinuityCubicH10", DensityModel::Continuity, KernelType::CubicSpline, 1.0},
+        DropConfig{"RiemannH20", DensityModel::Continuity, KernelType::WendlandC2, 2.0,
+                   PressureTerm::Riemann}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

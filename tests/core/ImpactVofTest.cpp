@@ -12,8 +12,10 @@
 // 1.5 um; at h = 1.5 dx, walls that only push: the film lifts off (-95 % / 49 points at 5 us; with
 // shifting -100 % / 100), walls with tension but no shifting -64 % / 25 (docs/physics-models.md,
 // "Coherent film"). 154 s for the four (CI, 2 cores, ctest -j2).
-// With SPLAT_VOF_CURVES=DIR set, each run also writes its curves to DIR/<test name>.csv, from which
-// tests/data/reference/vof/plot_sph_vs_vof.py draws docs/images/vof-*.png.
+// With SPLAT_VOF_SET="key=value;key=value" the runs take those case overrides on top (a survey of
+// variants: docs/physics-models.md, "Coherent film"). With SPLAT_VOF_CURVES=DIR set, each run also writes its
+// curves to DIR/<test name>.csv, from which tests/data/reference/vof/plot_sph_vs_vof.py draws
+// docs/images/vof-*.png.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,14 +86,21 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
   const VofScene sc = GetParam();
   const std::string root = SPLAT_SOURCE_DIR;
   const VofCurves vof = readCurves(root + "/tests/data/reference/vof/" + sc.vof);
-  Case c = readCase(root + "/cases/validation/impact-2d-vof.toml",
-                    {numberOverride("droplet.impact_angle", sc.angle),
-                     numberOverride("numerics.spacing", sc.dx), numberOverride("droplet.gap", 0.5 * sc.dx)});
+  std::vector<KeyOverride> overrides{numberOverride("droplet.impact_angle", sc.angle),
+                                     numberOverride("numerics.spacing", sc.dx),
+                                     numberOverride("droplet.gap", 0.5 * sc.dx)};
+  if (const char* extra = std::getenv("SPLAT_VOF_SET")) {
+    std::stringstream ss(extra);
+    for (std::string kv; std::getline(ss, kv, ';');)
+      if (!kv.empty()) overrides.push_back(parseOverride(kv));
+  }
+  Case c = readCase(root + "/cases/validation/impact-2d-vof.toml", overrides);
   auto sim = makeSimulation(c);
   const double d = c.droplet.diameter, rho0 = c.material.density;
+  const double dx = c.numerics.spacing;  // the scene's, unless SPLAT_VOF_SET changed it
   std::printf(
       "%s, dx = %.2f um\n   t_us  spread (VOF)    err   below20 (VOF)  detached (VOF)  largest  volume\n",
-      sc.name, 1e6 * sc.dx);
+      sc.name, 1e6 * dx);
   std::FILE* curves = nullptr;
   if (const char* dir = std::getenv("SPLAT_VOF_CURVES")) {
     curves = std::fopen((std::string(dir) + "/" + sc.name + ".csv").c_str(), "w");
@@ -106,7 +115,7 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
     sim->setStepLimit(t);
     while (sim->time() < t * (1 - 1e-12)) sim->step();
     const FluidSample f = sim->fluidSample({"Mass", "Density"});
-    const ImpactMetrics m = impactMetrics(f.positions, f.fields[0], sc.dx, d);
+    const ImpactMetrics m = impactMetrics(f.positions, f.fields[0], dx, d);
     double v = 0.0, v0 = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) {
       v += f.fields[0][i] / f.fields[1][i];
@@ -123,7 +132,7 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
                 vof.at("frac_below20", t), m.detached_mass_fraction, vof_detached_end,
                 m.largest_cluster_fraction, 100 * (v / v0 - 1.0));
     if (curves)
-      std::fprintf(curves, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t, sc.dx, m.covered_spread_factor,
+      std::fprintf(curves, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t, dx, m.covered_spread_factor,
                    m.spread_factor, m.near_wall_mass_fraction, m.detached_mass_fraction,
                    m.largest_cluster_fraction, v / v0 - 1.0);
   }

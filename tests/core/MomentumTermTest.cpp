@@ -88,11 +88,60 @@ TEST(MomentumTerms, PressureAndArtificialViscosityEqualTheirBruteForceSums) {
   EXPECT_LT(worst, 1e-12 * scale);
 }
 
+// The Riemann pressure term (RiemannPressure.h) against its pair sum written from Zhang, Hu & Adams
+// (2017): P* = (rho_j p_i + rho_i p_j)/(rho_i + rho_j) + rho_i rho_j/(rho_i + rho_j) c0 u beta, u the
+// approach speed along the pair line, beta = min(3 max(u, 0)/c0, 1); a_i = -sum m_j 2 P*/(rho_i rho_j)
+// grad W. The pair law is antisymmetric, so the total momentum is unchanged, and the jump only removes
+// kinetic energy: sum m_i v_i . (a_riemann - a_symmetric) < 0 (a wrong sign of u or of the jump adds it).
+TEST(MomentumTerms, RiemannPressureEqualsItsPairSumConservesMomentumAndDissipates) {
+  Cloud s;
+  s.c.numerics.viscosity = ViscosityModel::None;
+  MomentumEquation<2, K> symmetric, riemann;
+  symmetric.configure(s.c, s.eos, s.kernel, VecD<2>::Zero());
+  s.c.numerics.pressure_term = PressureTerm::Riemann;
+  riemann.configure(s.c, s.eos, s.kernel, VecD<2>::Zero());
+  ASSERT_TRUE(riemann.isOn<RiemannPressure>());
+  ASSERT_FALSE(riemann.isOn<SymmetricPressure>());
+  const PairLoop<2> loop(s.ps, s.search);
+  symmetric.evaluate(s.ps, loop, s.kernel, MomentumInputs<2>{s.ps, nullptr});
+  const std::vector<VecD<2>> a_sym = s.ps.a;
+  riemann.evaluate(s.ps, loop, s.kernel, MomentumInputs<2>{s.ps, nullptr});
+  const double c0 = s.eos.soundSpeed();
+  double worst = 0.0, scale = 0.0, work = 0.0, jumps = 0.0;
+  VecD<2> momentum = VecD<2>::Zero();
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    VecD<2> a = VecD<2>::Zero();
+    const double ri = s.ps.rho[i];
+    for (std::size_t j = 0; j < s.ps.size(); ++j) {
+      const VecD<2> d = s.ps.x[i] - s.ps.x[j];
+      const double r = d.norm();
+      if (j == i || r >= s.kernel.support()) continue;
+      const double rj = s.ps.rho[j];
+      const double u = (s.ps.v[i] - s.ps.v[j]).dot(-d / r);
+      const double beta = std::min(3.0 * std::max(u, 0.0) / c0, 1.0);
+      if (beta > 0) jumps += 1;
+      const double pstar =
+          (rj * s.ps.p[i] + ri * s.ps.p[j]) / (ri + rj) + ri * rj / (ri + rj) * c0 * u * beta;
+      a -= s.ps.m[j] * 2.0 * pstar / (ri * rj) * s.kernel.gradFactor(r) * d;
+    }
+    worst = std::max(worst, (a - s.ps.a[i]).norm());
+    scale = std::max(scale, a.norm());
+    momentum += s.ps.m[i] * s.ps.a[i];
+    work += s.ps.m[i] * s.ps.v[i].dot(s.ps.a[i] - a_sym[i]);
+  }
+  EXPECT_GT(scale, 1.0);
+  EXPECT_GT(jumps, 100.0);  // the cloud has approaching pairs
+  EXPECT_LT(worst, 1e-12 * scale);
+  EXPECT_LT(momentum.norm(), 1e-12 * scale * s.ps.m[0] * s.ps.size());
+  EXPECT_LT(work, 0.0);
+}
+
 TEST(MomentumTerms, ATermAddedToTheListJoinsThePassAndAddsExactlyItsSum) {
   Cloud s;
   MomentumEquation<2, K> base;
-  MomentumEquationOf<2, K, SymmetricPressure, ArtificialViscosity, ArtificialStress, WallRepulsion,
-                     NoSlipWallTraction, NewtonianStressViscosity, MorrisViscosity, LinearPairSpring>
+  MomentumEquationOf<2, K, SymmetricPressure, RiemannPressure, ArtificialViscosity, ArtificialStress,
+                     WallRepulsion, NoSlipWallTraction, NewtonianStressViscosity, MorrisViscosity,
+                     LinearPairSpring>
       extended;
   s.c.numerics.viscosity = ViscosityModel::Morris;
   base.configure(s.c, s.eos, s.kernel, VecD<2>::Zero());

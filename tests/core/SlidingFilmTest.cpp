@@ -192,7 +192,7 @@ struct FilmConfig {
   double smoothing_ratio;
   bool shifting = true;
   bool wall_tension = true;
-  bool tensile_control = false;
+  PressureTerm pressure = PressureTerm::Symmetric;
 };
 class SlidingFilmSurvey : public ::testing::TestWithParam<FilmConfig> {};
 
@@ -202,7 +202,7 @@ TEST_P(SlidingFilmSurvey, DISABLED_OneSheetNoCrossingVolume) {
     testing::useSurveyNumerics(k, fc.density, fc.kernel, fc.smoothing_ratio);
     k.numerics.shifting = fc.shifting ? ShiftingModel::DeltaPlus : ShiftingModel::None;
     k.numerics.wall_tension = fc.wall_tension;
-    if (fc.tensile_control) k.numerics.pressure_term = PressureTerm::TensileControl;
+    k.numerics.pressure_term = fc.pressure;
   });
   expectCoherentFilm(runFilmCase(c, fc.name), fc.name);
 }
@@ -219,7 +219,9 @@ INSTANTIATE_TEST_SUITE_P(
         FilmConfig{"NoShifting", DensityModel::Continuity, KernelType::WendlandC2, 1.5, false},
         FilmConfig{"NoWallTension", DensityModel::Continuity, KernelType::WendlandC2, 1.5, true, false},
         FilmConfig{"TensileControl", DensityModel::Continuity, KernelType::WendlandC2, 1.5, true, true,
-                   true}),
+                   PressureTerm::TensileControl},
+        FilmConfig{"RiemannH20", DensityModel::Continuity, KernelType::WendlandC2, 2.0, true, true,
+                   PressureTerm::Riemann}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace splat {
 enum class KernelType { CubicSpline, WendlandC2, WendlandC4 };
 enum class DensityModel { Summation, Continuity };
 enum class ViscosityModel { NewtonianStress, Morris, None };
-enum class PressureTerm { Symmetric, TensileControl };
+enum class PressureTerm { Symmetric, TensileControl, Riemann };
 enum class ShiftingModel { None, DeltaPlus };
 enum class ContactFreezing { Particle, Skin };
 enum class SolidPressure { Own, Extrapolated };

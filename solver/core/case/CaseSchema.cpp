@@ -171,10 +171,11 @@ Schema<Case> makeCaseSchema() {
       "viscosity: full Newtonian stress (Eq. 3), Morris laminar, or none");
   s.enumeration<PressureTerm>(
       "numerics.pressure_term", [](C& c) -> PressureTerm& { return c.numerics.pressure_term; },
-      {"symmetric", "tensile_control"},
-      "pressure term of the momentum equation: the study's symmetric form (Eq. 2), or with the tensile "
+      {"symmetric", "tensile_control", "riemann"},
+      "pressure term of the momentum equation: the study's symmetric form (Eq. 2), with the tensile "
       "instability control of Sun et al. (2018) (|p_i| for p_i < 0 away from the free surface; needs "
-      "numerics.shifting = \"delta_plus\", whose free-surface indicator it uses)");
+      "numerics.shifting = \"delta_plus\", whose free-surface indicator it uses), or the pairwise "
+      "acoustic Riemann solver with the low-dissipation limiter of Zhang, Hu & Adams (2017)");
   s.number(
       "numerics.artificial_viscosity_alpha",
       [](C& c) -> double& { return c.numerics.artificial_viscosity_alpha; }, "",

@@ -17,6 +17,7 @@
 #include "physics/hydro/MorrisViscosity.h"
 #include "physics/hydro/NewtonianStress.h"
 #include "physics/hydro/NoSlipWallTraction.h"
+#include "physics/hydro/RiemannPressure.h"
 #include "physics/hydro/SymmetricPressure.h"
 #include "physics/hydro/WallRepulsion.h"
 
@@ -77,7 +78,7 @@ class MomentumEquationOf {
 /// The registered momentum terms (order = summation order of a pair's contributions).
 template <int D, class K>
 using MomentumEquation =
-    MomentumEquationOf<D, K, SymmetricPressure, ArtificialViscosity, ArtificialStress, WallRepulsion,
-                       NoSlipWallTraction, NewtonianStressViscosity, MorrisViscosity>;
+    MomentumEquationOf<D, K, SymmetricPressure, RiemannPressure, ArtificialViscosity, ArtificialStress,
+                       WallRepulsion, NoSlipWallTraction, NewtonianStressViscosity, MorrisViscosity>;
 
 }  // namespace splat
