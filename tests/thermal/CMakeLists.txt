@@ -10,6 +10,7 @@ splat_gtest(splat_thermal_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLIC
   StefanTest.cpp
   ContactFreezingTest.cpp
   EnergyBudgetTest.cpp
+  EjectaRuleTest.cpp
 )
 
 # Surface tension after calibration (uses the calibration procedure of splat_app).

@@ -331,7 +331,8 @@ Schema<Case> makeCaseSchema() {
   s.boolean(
       "physics.freeze_ejecta", [](C& c) -> bool& { return c.physics.freeze_ejecta; },
       "freeze droplet particles that leave the box over the substrate (footprint x ejecta_height_ratio d): "
-      "they no longer hold stop_when_solid or the quiescence test (docs/physics-models.md)");
+      "they no longer hold stop_when_solid or the quiescence test and act on nothing (no neighbour of any "
+      "particle) (docs/physics-models.md)");
   s.number(
       "physics.ejecta_height_ratio", [](C& c) -> double& { return c.physics.ejecta_height_ratio; }, "",
       "height of the ejecta box over the substrate / droplet diameter", 0.1, 1e3);

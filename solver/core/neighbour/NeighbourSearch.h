@@ -43,7 +43,8 @@ class NeighbourSearch {
   /// Builds the neighbour lists of all particles for the current positions (after sortIntoCells).
   /// Each list is in canonical order, ascending particle index (fluid before wall), whatever the
   /// cell size or scan order: every pair sum then adds its terms in an order that depends on the
-  /// particles alone, so a change to the search never changes a result.
+  /// particles alone, so a change to the search never changes a result. A retired fluid particle
+  /// (ParticleSet::retired) has an empty list and is in none.
   void buildLists(const ParticleSet<D>& ps) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
@@ -59,6 +60,10 @@ class NeighbourSearch {
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : worst)
       for (long i = 0; i < n; ++i) {
         const bool fluid = i < nf;
+        if (fluid && ps.retired[i]) {  // out of the flow: neither sees nor is seen
+          count_[i] = 0;
+          continue;
+        }
         const Vec xi = ps.x[i];
         const auto ci = grid_.coords(xi);
         // The ranges of the sorted arrays to scan: rows of cells along axis 0 are consecutive, so
@@ -98,6 +103,7 @@ class NeighbourSearch {
           const std::uint32_t* sorted = r < nr_fluid ? fluid_sorted_.data() : wall_sorted_.data();
           for (std::uint32_t q = range[2 * r]; q < range[2 * r + 1]; ++q) {
             const std::uint32_t j = sorted[q];
+            if (r < nr_fluid && ps.retired[j]) continue;
             const Vec d = grid_.separation(xi, ps.x[j]);
             if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) {
               if (k < cap) out[k] = j;

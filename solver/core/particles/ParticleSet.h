@@ -33,8 +33,11 @@ class ParticleSet {
   std::vector<double> m;             ///< mass, kg (per unit depth in 2D)
   std::vector<double> mu;            ///< dynamic viscosity, Pa s (models may vary it: mushy ramp)
   std::vector<std::uint8_t> frozen;  ///< 1: a fluid particle held fixed (e.g. solid acting as wall)
-  std::vector<std::int64_t> id;      ///< stable identity across re-sorts
-  FieldRegistry fields;              ///< model fields (Temperature, InternalEnergy, ...)
+  /// 1: a fluid particle a bookkeeping rule took out of the flow (ejecta, EnthalpyPhase.h): held
+  /// fixed like a frozen one, and in no neighbour list (NeighbourSearch.h), so it acts on nothing.
+  std::vector<std::uint8_t> retired;
+  std::vector<std::int64_t> id;  ///< stable identity across re-sorts
+  FieldRegistry fields;          ///< model fields (Temperature, InternalEnergy, ...)
 
   std::size_t size() const { return x.size(); }
   std::size_t fluidCount() const { return fluid_count_; }
@@ -54,6 +57,7 @@ class ParticleSet {
     m.push_back(mass);
     mu.push_back(viscosity);
     frozen.push_back(0);
+    retired.push_back(0);
     id.push_back(static_cast<std::int64_t>(x.size()) - 1);
     if (k == ParticleKind::Fluid) ++fluid_count_;
     for (auto& f : fields.all()) f.values.resize(size() * f.components, 0.0);
@@ -78,6 +82,7 @@ class ParticleSet {
     permuteOne(m, order);
     permuteOne(mu, order);
     permuteOne(frozen, order);
+    permuteOne(retired, order);
     permuteOne(id, order);
     for (auto& f : fields.all()) {
       std::vector<double> out(f.values.size());

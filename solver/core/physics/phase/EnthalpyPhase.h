@@ -14,8 +14,9 @@
 //  - a particle that freezes turns its kinetic energy into internal energy (u += |v|^2/2), so the
 //    energy budget stays closed;
 //  - ejecta (physics.freeze_ejecta): a droplet particle that leaves the box over the substrate
-//    (its footprint, up to ejecta_height_ratio x d above it) is frozen where it is and no longer
-//    holds the run open; without an ambient gas or radiation it could neither cool nor stop, so
+//    (its footprint, up to ejecta_height_ratio x d above it) is frozen where it is, retired from
+//    every neighbour list (so the liquid never meets it: it is no wall) and no longer holds the
+//    run open; without an ambient gas or radiation it could neither cool nor stop, so
 //    stop_when_solid and the quiescence test would wait for it forever; likewise, once the quiescent
 //    splat is frozen, droplet particles with no chain of neighbours to the substrate;
 //  (the core's diagnostics sum the mass fractions of the three phases from the Phase field).
@@ -103,6 +104,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
       // A particle the frozen skin anchored holds still while mushy (FrozenSkin.h).
       const bool solid = ph[i] == static_cast<double>(Phase::Solid) || (anc && anc[i] != 0.0);
       if (eject_ && ej[i] == 0.0 && outsideBox(ps.x[i])) ej[i] = 1.0;
+      if (ej[i] != 0.0) ps.retired[i] = 1;  // a bookkeeping rule: it must not act on the flow
       if (ej[i] != 0.0 || all || (solid_is_wall_ && solid)) {
         if (!ps.frozen[i]) {
           u[i] += 0.5 * ps.v[i].squaredNorm();  // its kinetic energy stays in the budget as heat
