@@ -66,6 +66,7 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
   nlohmann::json j;
   j["version"] = versionString();
   j["case"] = {{"name", c.name}, {"file", info.case_file}, {"dimension", c.dimension}};
+  if (!info.command_line.empty()) j["command_line"] = info.command_line;
   j["threads"] = info.threads;
   j["end"] = runEndName(info.result.end);
   if (!info.result.message.empty()) j["message"] = info.result.message;

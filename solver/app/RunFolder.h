@@ -3,6 +3,7 @@
 // diagnostics.csv (one row per frame) and run.json (written at the end).
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "RunLoop.h"
 #include "case/Case.h"
@@ -27,6 +28,7 @@ class RunFolder {
 
   struct RunInfo {
     std::string case_file;
+    std::vector<std::string> command_line;  ///< argv of the run, as given
     int threads = 1;
     RunResult result;
     DtStatistics dt;

@@ -22,7 +22,7 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--warmup", opts->warmup_steps, "untimed steps before timing")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", opts->threads, "OpenMP thread counts, e.g. --threads 1 2")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--cases", opts->case_dir,
                   "folder with dambreak-2d.toml and dambreak-3d.toml "
                   "(default: the source tree's cases/validation)");

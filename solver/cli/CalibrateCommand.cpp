@@ -33,8 +33,11 @@ void addCalibrateCommand(CLI::App& app, int& exit_code) {
                   "static drops per radius, averaged (the first unperturbed, then fixed-seed perturbations)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--append", *append, "keep the file's relations for other models, dimensions and kernels");
-  cmd->add_flag("!--no-oscillation", settings->oscillation, "skip the mode-2 oscillation");
-  cmd->add_flag("!--no-contact-angle", settings->contact_angle, "skip the sessile drop");
+  // Callbacks, not "!--no-x" flags: CLI11 prints those with a "{false}" default in --help.
+  cmd->add_flag_callback(
+      "--no-oscillation", [settings] { settings->oscillation = false; }, "skip the mode-2 oscillation");
+  cmd->add_flag_callback(
+      "--no-contact-angle", [settings] { settings->contact_angle = false; }, "skip the sessile drop");
   cmd->callback([opts, out, settings, append, &exit_code] {
     const Case c = opts->read();
     std::string path = *out;

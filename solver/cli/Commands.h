@@ -1,12 +1,18 @@
 #pragma once
 // Each `splatsph` subcommand registers itself on the CLI11 app; its callback stores the exit code.
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 namespace splat::cli {
 
 /// Exit codes: 0 ok, 1 internal error, 2 bad input (case, arguments), 3 output error,
 /// 4 the run went unstable, 130 interrupted by Ctrl-C.
 enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2, kOutput = 3, kUnstable = 4, kInterrupted = 130 };
+
+/// The command line as given (argv), for run.json.
+void setCommandLine(int argc, char** argv);
+const std::vector<std::string>& commandLine();
 
 void addRunCommand(CLI::App& app, int& exit_code);
 void addCheckCommand(CLI::App& app, int& exit_code);

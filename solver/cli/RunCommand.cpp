@@ -59,6 +59,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
 
     RunFolder::RunInfo info;
     info.case_file = opts->case_file;
+    info.command_line = commandLine();
     info.threads = omp_get_max_threads();
     info.result = r;
     info.dt = sim->dtStatistics();

@@ -5,6 +5,14 @@
 #include "RunFolder.h"
 #include "common/Error.h"
 
+namespace splat::cli {
+namespace {
+std::vector<std::string> g_command_line;
+}
+void setCommandLine(int argc, char** argv) { g_command_line.assign(argv, argv + argc); }
+const std::vector<std::string>& commandLine() { return g_command_line; }
+}  // namespace splat::cli
+
 int main(int argc, char** argv) {
   using namespace splat;
   CLI::App app{"SplatSPH: SPH simulation of molten droplet impact, spreading and solidification"};
@@ -18,6 +26,22 @@ int main(int argc, char** argv) {
   cli::addRenderCommand(app, exit_code);
   cli::addBenchCommand(app, exit_code);
   cli::addCalibrateCommand(app, exit_code);
+  cli::setCommandLine(argc, argv);
+  // A first word that is neither an option nor a subcommand is a mistyped subcommand: say so (CLI11
+  // would say "A subcommand is required", and with --help print the main help and exit 0).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: unknown subcommand '" << argv[1] << "'; one of: " << names
+                << " (splatsph --help)\n";
+      return cli::kBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -76,6 +76,26 @@ TEST_F(Cli, VersionHasGitRevision) {
   EXPECT_NE(r.out.find("git "), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, UnknownSubcommandIsNamed) {
+  for (const char* args : {"frobnicate", "frobnicate --help"}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find("unknown subcommand 'frobnicate'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("run, check"), std::string::npos) << r.err;  // what is allowed
+  }
+}
+
+TEST_F(Cli, OptionHelpAndRangesReadWell) {
+  const auto help = run("calibrate --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("--no-oscillation"), std::string::npos) << help.out;
+  EXPECT_EQ(help.out.find("{false}"), std::string::npos) << help.out;
+  const auto bench = run("bench --threads 0");
+  EXPECT_EQ(bench.code, 2);
+  EXPECT_NE(bench.err.find("--threads"), std::string::npos) << bench.err;
+  EXPECT_LT(bench.err.size(), 200u) << bench.err;  // not a 300-digit range
+}
+
 TEST_F(Cli, MissingCaseFile) {
   const auto r = run("check nowhere.toml");
   EXPECT_EQ(r.code, 2);
@@ -184,6 +204,13 @@ TEST_F(Cli, ShortRunWritesTheFrameContract) {
   for (const char* key : {"version", "case", "threads", "wall_time_s", "steps", "dt", "end"})
     EXPECT_TRUE(run_json.contains(key)) << key;
   EXPECT_EQ(run_json["end"], "completed");
+  // The command line as given, argument by argument.
+  ASSERT_TRUE(run_json.contains("command_line"));
+  const auto& argv = run_json["command_line"];
+  ASSERT_GE(argv.size(), 4u);
+  EXPECT_EQ(argv[1], "run");
+  EXPECT_EQ(argv[2], smokeCase());
+  EXPECT_EQ(argv.back(), "time.output_interval=2.5e-8");
   EXPECT_GT(run_json["dt"]["steps"].get<long>(), 0);
   EXPECT_FALSE(run_json["dt"]["governing"].empty());
   std::istringstream diag(slurp(dir_ / "o/diagnostics.csv"));

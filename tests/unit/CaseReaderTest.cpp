@@ -84,6 +84,13 @@ TEST(CaseReader, OverridesFromCommandLine) {
   EXPECT_NE(e.find("command line --set droplet.diameter"), std::string::npos) << e;
   EXPECT_NE(errorOf("", {parseOverride("droplet.colour=red")}).find("unknown key"), std::string::npos);
   EXPECT_THROW(parseOverride("no-equals-sign"), CaseError);
+  EXPECT_THROW(parseOverride(" = 3"), CaseError);
+  // --set 'key = value' (quoted with spaces): the spaces are not part of the key or the value.
+  const KeyOverride spaced = parseOverride(" droplet.diameter  = 3e-5 ");
+  EXPECT_EQ(spaced.path, "droplet.diameter");
+  EXPECT_EQ(spaced.value, "3e-5");
+  EXPECT_EQ(readCaseString("", "t.toml", {parseOverride("numerics.kernel = wendland_c4")}).numerics.kernel,
+            KernelType::WendlandC4);
   // A number override keeps every digit (std::to_string would give 2e-6 for 1.5e-6).
   const Case n = readCaseString("", "t.toml", {numberOverride("numerics.spacing", 1.5e-6)});
   EXPECT_EQ(n.numerics.spacing, 1.5e-6);

@@ -374,10 +374,16 @@ KeyOverride numberOverride(const std::string& path, double value) {
 }
 
 KeyOverride parseOverride(const std::string& argument) {
+  // 'key = value' as a shell passes it quoted: the spaces around the key and the value are not part
+  // of either.
+  const auto trim = [](const std::string& s) {
+    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  };
   const auto eq = argument.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw CaseError("command line --set", 0, argument, "expected key.path=value");
-  return {argument.substr(0, eq), argument.substr(eq + 1)};
+  const std::string key = eq == std::string::npos ? std::string() : trim(argument.substr(0, eq));
+  if (key.empty()) throw CaseError("command line --set", 0, argument, "expected key.path=value");
+  return {key, trim(argument.substr(eq + 1))};
 }
 
 Case readCase(const std::string& path, const std::vector<KeyOverride>& overrides) {
