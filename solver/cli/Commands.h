@@ -7,7 +7,7 @@
 namespace splat::cli {
 
 /// Exit codes: 0 ok, 1 internal error, 2 bad input (case, arguments), 3 output error,
-/// 4 the run went unstable, 130 interrupted by Ctrl-C.
+/// 4 the run went unstable, 128 + signal when interrupted (130 Ctrl-C/SIGINT, 143 SIGTERM, 129 SIGHUP).
 enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2, kOutput = 3, kUnstable = 4, kInterrupted = 130 };
 
 /// The command line as given (argv), for run.json.

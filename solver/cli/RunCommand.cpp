@@ -14,8 +14,14 @@
 namespace splat::cli {
 namespace {
 
-std::atomic<bool> g_stop{false};  // set by SIGINT; the run loop writes a last frame and stops
-extern "C" void onInterrupt(int) { g_stop.store(true); }
+// Set by SIGINT (Ctrl-C), SIGTERM (timeout, Slurm, docker stop) and SIGHUP (a closed terminal): the
+// run loop writes a last frame and stops; the exit code is 128 + the signal's number.
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+extern "C" void onInterrupt(int sig) {
+  g_signal.store(sig);
+  g_stop.store(true);
+}
 
 }  // namespace
 
@@ -50,12 +56,17 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     VtpFrameSink sink(folder);
 
     g_stop = false;
-    auto previous = std::signal(SIGINT, onInterrupt);
+    g_signal = 0;
+    auto previous_int = std::signal(SIGINT, onInterrupt);
+    auto previous_term = std::signal(SIGTERM, onInterrupt);
+    auto previous_hup = std::signal(SIGHUP, onInterrupt);
     RunOptions ro;
     ro.stop = &g_stop;
     ro.progress = (!args->quiet && isatty(STDERR_FILENO)) ? &std::cerr : nullptr;
     const RunResult r = runSimulation(*sim, c, sink, ro);
-    std::signal(SIGINT, previous);
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+    std::signal(SIGHUP, previous_hup);
 
     RunFolder::RunInfo info;
     info.case_file = opts->case_file;
@@ -81,8 +92,9 @@ void addRunCommand(CLI::App& app, int& exit_code) {
         exit_code = kUnstable;
         break;
       case RunEnd::Interrupted:
-        std::cerr << "interrupted: last frame written at t = " << sim->time() << " s\n";
-        exit_code = kInterrupted;
+        std::cerr << "interrupted (signal " << g_signal.load()
+                  << "): last frame written at t = " << sim->time() << " s\n";
+        exit_code = g_signal.load() > 0 ? 128 + g_signal.load() : kInterrupted;
         break;
       default:
         exit_code = kOk;

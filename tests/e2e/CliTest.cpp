@@ -236,7 +236,12 @@ TEST_F(Cli, InstabilityStopsWithStepParticleAndQuantityAndKeepsFrames) {
   EXPECT_EQ(run_json["end"], "unstable");
 }
 
-TEST_F(Cli, CtrlCWritesALastFrameAndAValidIndex) {
+class CliSignal : public Cli, public ::testing::WithParamInterface<int> {};
+
+// Ctrl-C, and the signals that timeout, Slurm and docker stop send (SIGTERM) or a closed terminal
+// (SIGHUP): each writes a last frame, a valid index and run.json "interrupted", exit 128 + signal.
+TEST_P(CliSignal, WritesALastFrameAndAValidIndex) {
+  const int sig = GetParam();
   const std::string cmd = "cd '" + dir_.string() + "' && exec '" + kExe + "' run '" + smokeCase() +
                           "' -o o -q --set time.end=1e-3 --set time.output_interval=1e-4 >out.txt 2>err.txt";
   const pid_t pid = fork();
@@ -248,11 +253,11 @@ TEST_F(Cli, CtrlCWritesALastFrameAndAValidIndex) {
   // Wait until the initial frame exists, then interrupt.
   for (int i = 0; i < 200 && !fs::exists(dir_ / "o/smoke-2d.pvd"); ++i) usleep(50000);
   usleep(300000);
-  kill(pid, SIGINT);
+  kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(dir_ / "err.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << slurp(dir_ / "err.txt");
   const auto entries = splat::PvdIndex::read((dir_ / "o/smoke-2d.pvd").string());
   ASSERT_EQ(entries.size(), 2u);  // the initial frame and the one written at the interrupt
   EXPECT_GT(entries[1].time, 0.0);
@@ -261,3 +266,7 @@ TEST_F(Cli, CtrlCWritesALastFrameAndAValidIndex) {
   EXPECT_EQ(run_json["end"], "interrupted");
   EXPECT_EQ(run_json["final_time"].get<double>(), entries[1].time);
 }
+INSTANTIATE_TEST_SUITE_P(
+    Signals, CliSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP), [](const auto& info) {
+      return std::string(info.param == SIGINT ? "SIGINT" : info.param == SIGTERM ? "SIGTERM" : "SIGHUP");
+    });
