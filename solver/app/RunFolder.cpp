@@ -1,6 +1,7 @@
 #include "RunFolder.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -68,6 +69,7 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
   j["case"] = {{"name", c.name}, {"file", info.case_file}, {"dimension", c.dimension}};
   if (!info.command_line.empty()) j["command_line"] = info.command_line;
   j["threads"] = info.threads;
+  if (const char* wait = std::getenv("OMP_WAIT_POLICY")) j["omp_wait_policy"] = wait;
   j["end"] = runEndName(info.result.end);
   if (!info.result.message.empty()) j["message"] = info.result.message;
   j["wall_time_s"] = info.result.wall_seconds;

@@ -1,4 +1,7 @@
 // splatsph: the SplatSPH command line. Subcommands live in their own files (Commands.h).
+#include <unistd.h>
+
+#include <cstdlib>
 #include <iostream>
 
 #include "Commands.h"
@@ -15,6 +18,14 @@ const std::vector<std::string>& commandLine() { return g_command_line; }
 
 int main(int argc, char** argv) {
   using namespace splat;
+  // OpenMP threads that spin at each of a step's ~14 barriers burn a core that another process (or a
+  // descheduled partner thread) needs: 8x to 50x slower on a loaded 2-core machine
+  // (docs/performance.md). libgomp reads its policy when it loads, before main, so unless the user
+  // chose one the solver re-executes itself with OMP_WAIT_POLICY=PASSIVE (run.json records it).
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: go on with the default policy
+  }
   CLI::App app{"SplatSPH: SPH simulation of molten droplet impact, spreading and solidification"};
   app.require_subcommand(1);
   app.set_version_flag("--version", versionString());

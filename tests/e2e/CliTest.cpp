@@ -49,10 +49,10 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliResult run(const std::string& args) {
+  CliResult run(const std::string& args, const std::string& env = "") {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + kExe + "' " + args + " >'" + out.string() +
-                            "' 2>'" + err.string() + "' </dev/null";
+    const std::string cmd = "cd '" + dir_.string() + "' && " + env + " '" + kExe + "' " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "' </dev/null";
     const int status = std::system(cmd.c_str());
     CliResult r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -94,6 +94,21 @@ TEST_F(Cli, OptionHelpAndRangesReadWell) {
   EXPECT_EQ(bench.code, 2);
   EXPECT_NE(bench.err.find("--threads"), std::string::npos) << bench.err;
   EXPECT_LT(bench.err.size(), 200u) << bench.err;  // not a 300-digit range
+}
+
+// Without a wait policy of the user's, the solver runs with passive waiting (main.cpp); one the user
+// set is kept. run.json records the policy the run had.
+TEST_F(Cli, PassiveWaitingUnlessTheUserChoseAPolicy) {
+  const std::string args =
+      "run '" + smokeCase() + "' -o o -q --force --set time.end=1e-8 --set time.output_interval=1e-8";
+  for (const auto& [env, expected] :
+       {std::pair<std::string, std::string>{"env -u OMP_WAIT_POLICY", "PASSIVE"},
+        {"env OMP_WAIT_POLICY=active", "active"}}) {
+    const auto r = run(args, env);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto run_json = nlohmann::json::parse(slurp(dir_ / "o/run.json"));
+    EXPECT_EQ(run_json.value("omp_wait_policy", ""), expected) << env;
+  }
 }
 
 TEST_F(Cli, MissingCaseFile) {
