@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
   } catch (const CaseError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return cli::kBadInput;
+  } catch (const InstabilityError& e) {  // calibrate's drops (run reports its own, with the frames kept)
+    std::cerr << "error: " << e.what() << "\n";
+    return cli::kUnstable;
   } catch (const OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return cli::kOutput;
