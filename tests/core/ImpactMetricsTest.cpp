@@ -53,6 +53,28 @@ TEST(ImpactMetrics, GapsCountInWettedButNotInCoveredLength) {
   EXPECT_DOUBLE_EQ(impactMetrics(x, m, kDx, 4 * kDx, o).covered_length, 6 * kDx);
 }
 
+TEST(ImpactMetrics, WetCellIsAFixedHeightTheParticleCellReachesInto) {
+  // wet_cell = 0.94 dx (a VOF's first cell row): the cell [z - dx/2, z + dx/2] of the particle at
+  // z = 1.2 dx reaches to 0.7 dx (wet), that of z = 1.5 dx only to 1.0 dx (dry). The centre band
+  // (z <= 1.0 dx) would count neither.
+  std::vector<double> x, m;
+  add(x, m, 0.0, 0.5);
+  add(x, m, 1.0, 1.2);
+  add(x, m, 2.0, 1.5);
+  add(x, m, 3.0, 0.5);
+  EXPECT_DOUBLE_EQ(impactMetrics(x, m, kDx, 4 * kDx).covered_length, 2 * kDx);
+  ImpactMetricOptions o;
+  o.wet_cell = 0.94 * kDx;
+  EXPECT_DOUBLE_EQ(impactMetrics(x, m, kDx, 4 * kDx, o).covered_length, 3 * kDx);
+  // The height is in metres, not in units of the spacing: with cells of 2 dx, z = 1.9 dx reaches down
+  // to 0.9 dx (wet) and z = 2.4 dx only to 1.4 dx (dry).
+  std::vector<double> y, n;
+  add(y, n, 0.0, 1.9);
+  add(y, n, 4.0, 2.4);
+  const ImpactMetrics r = impactMetrics(y, n, 2 * kDx, 4 * kDx, o);
+  EXPECT_DOUBLE_EQ(r.covered_length, 2 * kDx);  // one wet particle, one cell of 2 dx
+}
+
 TEST(ImpactMetrics, DetachedDropletNearWallMassAndHeight) {
   // A wall row of 4 (mass 1 each) and a 2-particle droplet at z = 30 dx (mass 2 each): dx = 1 um,
   // so the droplet is above the 20 um near-wall height and 28.5 dx from the row.

@@ -3,12 +3,16 @@
 // hydrodynamics only, normal (case A) and 45 deg from the normal (case B), in the coherent-film
 // formulation of cases/validation/impact-2d-vof.toml, at two resolutions. Every 0.25 us from 0.5 to
 // 5 us the spread factor (the wetted length without dry gaps over d; particles/ImpactMetrics.h, VOF
-// wet_cov_over_d) must be within 12 % of the VOF's, the detached fraction (clusters that do not
+// wet_cov_over_d; a particle is wet when its cell reaches into the VOF's first cell row, d/64 high)
+// must be within 12 % of the VOF's, the detached fraction (clusters that do not
 // touch the wall) within 6 percentage points at 5 us, and the liquid volume sum m/rho within 1 % of
 // sum m/rho0 throughout. The mass below 20 um and the largest cluster are printed with the VOF's.
-// The target is 10 % and 5 points; measured (2026-12-16): normal 10.9 % / 0.3 (dx 2 um), 9.5 % / 3.9
-// (1.5 um); 45 deg 8.5 % / 2.5 (2 um), 5.2 % / 5.3 (1.5 um); the worst spread is the first sample
-// (0.5 us, -10 %). The study's formulation (summation + clamp, cubic h = dx) is -88 % / 85 points at
+// The target is 10 % and 5 points; measured (2026-12-16): normal 10.5 % / 0.3 (dx 2 um), 7.2 % / 3.9
+// (1.5 um); 45 deg 10.5 % / 2.5 (2 um), 3.4 % / 5.3 (1.5 um); at dx = 1 um (SPLAT_VOF_SET) 5.8 % / 7.6
+// and 6.0 % / 6.8. Until 2026-12-16 a particle was wet when its centre was within dx of the wall: a
+// band that shrinks under refinement, and at 1 um the first row, spaced 1.09-1.16 dx along the wall,
+// left sub-particle gaps (normal -18 % at 1 um; 10.9 / 9.5 % at 2 / 1.5 um). The study's formulation
+// (summation + clamp, cubic h = dx) is -88 % / 85 points at
 // 1.5 um; at h = 1.5 dx, walls that only push: the film lifts off (-95 % / 49 points at 5 us; with
 // shifting -100 % / 100), walls with tension but no shifting -64 % / 25 (docs/physics-models.md,
 // "Coherent film"). 154 s for the four (CI, 2 cores, ctest -j2).
@@ -98,6 +102,9 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
   auto sim = makeSimulation(c);
   const double d = c.droplet.diameter, rho0 = c.material.density;
   const double dx = c.numerics.spacing;  // the scene's, unless SPLAT_VOF_SET changed it
+  // Wet as the VOF's first cell row is (64 cells per d: 0.94 um): a particle whose cell reaches into it.
+  ImpactMetricOptions wet;
+  wet.wet_cell = d / 64.0;
   std::printf(
       "%s, dx = %.2f um\n   t_us  spread (VOF)    err   below20 (VOF)  detached (VOF)  largest  volume\n",
       sc.name, 1e6 * dx);
@@ -115,7 +122,7 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
     sim->setStepLimit(t);
     while (sim->time() < t * (1 - 1e-12)) sim->step();
     const FluidSample f = sim->fluidSample({"Mass", "Density"});
-    const ImpactMetrics m = impactMetrics(f.positions, f.fields[0], dx, d);
+    const ImpactMetrics m = impactMetrics(f.positions, f.fields[0], dx, d, wet);
     double v = 0.0, v0 = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) {
       v += f.fields[0][i] / f.fields[1][i];

@@ -14,7 +14,12 @@ namespace splat {
 
 /// The definitions' parameters; lengths in units of the particle spacing dx unless stated.
 struct ImpactMetricOptions {
-  double wet_band = 1.0;                ///< a particle is wet when its centre is at z <= wet_band dx
+  double wet_band = 1.0;  ///< a particle is wet when its centre is at z <= wet_band dx
+  /// m; when > 0 it replaces wet_band: a particle is wet when its cell [z - dx/2, z + dx/2] reaches into
+  /// a first row of this height over the wall, z - dx/2 <= wet_cell (a VOF's first cell row). Unlike a
+  /// band in units of dx it does not shrink under refinement, where the first particle row, spaced a
+  /// little more than dx along the wall, would leave sub-particle gaps in the covered length.
+  double wet_cell = 0.0;
   double near_wall_height = 20e-6;      ///< m: the near-wall mass is the mass at z < this height
   double link = 1.5;                    ///< cluster link distance (ConnectedClusters.h), x dx
   double detached_wall_distance = 1.5;  ///< a cluster is detached when no point is within this x dx of z = 0
@@ -54,7 +59,7 @@ inline ImpactMetrics impactMetrics(const std::vector<double>& positions, const s
     const double x = positions[3 * p], z = positions[3 * p + 2];
     total += masses[p];
     if (z < o.near_wall_height) near += masses[p];
-    if (z <= o.wet_band * dx) wet_x.push_back(x);
+    if (o.wet_cell > 0.0 ? z - 0.5 * dx <= o.wet_cell : z <= o.wet_band * dx) wet_x.push_back(x);
     top = std::max(top, z);
   }
   r.max_height = top + 0.5 * dx;
