@@ -158,6 +158,13 @@ TEST_F(Cli, CheckPrintsTheNumbersBeforeRunning) {
   // Re at 45 degrees: 5890 * 60e-6 * 80 cos 45 / 0.008 = 2498.9.
   EXPECT_NE(r.out.find("2498.9"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+  // A case without a droplet (a dam break) has no droplet values and no impact groups to print.
+  const auto dam = run("check --brief '" + kSource + "/cases/validation/dambreak-2d.toml'");
+  ASSERT_EQ(dam.code, 0) << dam.err;
+  EXPECT_NE(dam.out.find("droplet               none"), std::string::npos) << dam.out;
+  EXPECT_EQ(dam.out.find("V = 80"), std::string::npos) << dam.out;
+  EXPECT_EQ(dam.out.find("We  (Eq. 15)"), std::string::npos) << dam.out;
+  EXPECT_NE(dam.out.find("particles"), std::string::npos) << dam.out;
 }
 
 TEST_F(Cli, ExistingOutputNeedsForceAndSurvivesWithout) {
