@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
+#include "CaseWarnings.h"
 #include "case/CaseReader.h"
 #include "case/ImpactNumbers.h"
 #include "kernel/KernelConstants.h"
@@ -65,10 +67,17 @@ void printCheckReport(std::ostream& os, const Case& c, const RunEstimate& e, boo
   line(os, "sound speed c0        %.4g m/s", e.sound_speed);
   line(os, "dt (initial)          %.4g s, governed by the %s limit", e.dt, e.governing_limit.c_str());
   line(os, "steps to t = %.4g s  %ld (estimate at the initial dt)", c.time.end, e.steps);
-  line(os, "frames                %ld (every %.4g s)",
-       static_cast<long>(std::ceil(c.time.end / c.time.output_interval - 1e-9)) + 1, c.time.output_interval);
+  const long frames = static_cast<long>(std::ceil(c.time.end / c.time.output_interval - 1e-9)) + 1;
+  line(os,
+       "frames                %ld (every %.4g s), at most %.4g MiB on disk (%.4g MiB a frame before "
+       "compression)",
+       frames, c.time.output_interval, frames * e.frame_bytes / (1024.0 * 1024.0),
+       e.frame_bytes / (1024.0 * 1024.0));
   line(os, "memory                %.1f MiB", e.memory_bytes / (1024.0 * 1024.0));
   line(os, "output folder         %s", c.output.directory.c_str());
+  const auto warnings = caseWarnings(c, e);
+  os << "## Warnings: " << (warnings.empty() ? "none" : std::to_string(warnings.size())) << "\n";
+  for (const auto& w : warnings) os << "warning: " << w.key << ": " << w.text << "\n";
 }
 
 }  // namespace splat

@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cstdio>
 
+#include "FrameCheck.h"
 #include "OutputSchedule.h"
 #include "common/Error.h"
+#include "sim/StabilityGuard.h"
 
 namespace splat {
 
@@ -44,16 +46,20 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
   const double end = c.time.end;
 
   double last_frame_time = -1.0;
+  // A frame faster than the stepper's own bound (StabilityGuard) is a blow-up, not a flow.
+  const double max_speed = StabilityGuard::kMaxMach * sim.estimate().sound_speed;
   auto emit = [&] {
-    sink.write(sim.frame(), sim.diagnostics());
+    const Frame f = sim.frame();
+    checkFrame(f, max_speed);
+    sink.write(f, sim.diagnostics());
     ++result.frames;
     last_frame_time = sim.time();
   };
 
   long k = 0;  // outputs written
-  emit();
   const long start_step = sim.stepCount();
   try {
+    emit();
     while (true) {
       const double target = schedule.timeOf(k + 1);
       sim.setStepLimit(target);

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "CaseOptions.h"
+#include "CaseWarnings.h"
 #include "Commands.h"
 #include "RunFolder.h"
 #include "VtpFrameSink.h"
@@ -51,6 +52,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     if (!args->output.empty()) c.output.directory = args->output;
     if (args->threads > 0) omp_set_num_threads(args->threads);
     auto sim = makeSimulation(c);
+    for (const auto& w : caseWarnings(c, sim->estimate()))
+      std::cerr << "warning: " << w.key << ": " << w.text << "\n";
     RunFolder folder(c.output.directory, c.name, args->force);
     folder.writeResolvedCase(c);
     VtpFrameSink sink(folder);

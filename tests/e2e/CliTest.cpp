@@ -258,6 +258,46 @@ TEST_F(Cli, InstabilityStopsWithStepParticleAndQuantityAndKeepsFrames) {
   EXPECT_EQ(run_json["end"], "unstable");
 }
 
+TEST_F(Cli, CheckWarnsBeforeAnythingRuns) {
+  // A fixed dt 141x the CFL limit of the smoke case (0.25 h / (c0 + V) = 7.1e-10 s): warned with the limit.
+  auto r = run("check --brief '" + smokeCase() + "' --set time.mode=fixed --set time.dt=1e-7");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("## Warnings: 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("warning: time.dt: 1e-07 s is 141x the stable limit 7.1e-10 s"), std::string::npos)
+      << r.out;
+  r = run("check --brief '" + smokeCase() + "' --set time.mode=fixed --set time.dt=5e-10");
+  EXPECT_NE(r.out.find("## Warnings: none"), std::string::npos) << r.out;
+  // A droplet 4 spacings across (12 particles) is allowed but warned about; the disk estimate is printed.
+  r = run("check --brief '" + smokeCase() + "' --set numerics.spacing=7.5e-6");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("warning: numerics.spacing: the droplet is only 4 spacings across (12 particles)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("MiB on disk"), std::string::npos) << r.out;
+  // run prints the same warnings before it starts.
+  r = run("run '" + smokeCase() +
+          "' -o o -q --set numerics.spacing=7.5e-6 --set time.end=1e-8 "
+          "--set time.output_interval=1e-8");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: numerics.spacing"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, AFrameThatBlewUpIsNeverWritten) {
+  // dt = 1e-7 s blows the smoke case up in its first step, and with a frame every step the blown-up
+  // state is due for output before the stepper's own check at the next step sees it.
+  const auto r = run("run '" + smokeCase() +
+                     "' -o o -q --set time.mode=fixed --set time.dt=1e-7 --set time.output_interval=1e-7");
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("unstable at step 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("which is not written"), std::string::npos) << r.err;
+  const auto entries = splat::PvdIndex::read((dir_ / "o/smoke-2d.pvd").string());
+  ASSERT_EQ(entries.size(), 1u) << "only the initial frame is good";
+  EXPECT_EQ(entries[0].time, 0.0);
+  std::size_t vtp = 0;
+  for (const auto& f : fs::directory_iterator(dir_ / "o/frames")) vtp += f.path().extension() == ".vtp";
+  EXPECT_EQ(vtp, 1u);
+}
+
 class CliSignal : public Cli, public ::testing::WithParamInterface<int> {};
 
 // Ctrl-C, and the signals that timeout, Slurm and docker stop send (SIGTERM) or a closed terminal

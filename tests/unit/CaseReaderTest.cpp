@@ -80,19 +80,21 @@ TEST(CaseReader, OverridesFromCommandLine) {
   EXPECT_DOUBLE_EQ(c.droplet.diameter, 3e-5);
   EXPECT_EQ(c.numerics.kernel, KernelType::WendlandC4);
   EXPECT_DOUBLE_EQ(c.physics.gravity[2], -9.81);
-  const std::string e = errorOf("", {parseOverride("droplet.diameter=-2")});
+  const std::string e = errorOf("name = \"t\"\n", {parseOverride("droplet.diameter=-2")});
   EXPECT_NE(e.find("command line --set droplet.diameter"), std::string::npos) << e;
-  EXPECT_NE(errorOf("", {parseOverride("droplet.colour=red")}).find("unknown key"), std::string::npos);
+  EXPECT_NE(errorOf("name = \"t\"\n", {parseOverride("droplet.colour=red")}).find("unknown key"),
+            std::string::npos);
   EXPECT_THROW(parseOverride("no-equals-sign"), CaseError);
   EXPECT_THROW(parseOverride(" = 3"), CaseError);
   // --set 'key = value' (quoted with spaces): the spaces are not part of the key or the value.
   const KeyOverride spaced = parseOverride(" droplet.diameter  = 3e-5 ");
   EXPECT_EQ(spaced.path, "droplet.diameter");
   EXPECT_EQ(spaced.value, "3e-5");
-  EXPECT_EQ(readCaseString("", "t.toml", {parseOverride("numerics.kernel = wendland_c4")}).numerics.kernel,
+  EXPECT_EQ(readCaseString("name = \"t\"\n", "t.toml", {parseOverride("numerics.kernel = wendland_c4")})
+                .numerics.kernel,
             KernelType::WendlandC4);
   // A number override keeps every digit (std::to_string would give 2e-6 for 1.5e-6).
-  const Case n = readCaseString("", "t.toml", {numberOverride("numerics.spacing", 1.5e-6)});
+  const Case n = readCaseString("name = \"t\"\n", "t.toml", {numberOverride("numerics.spacing", 1.5e-6)});
   EXPECT_EQ(n.numerics.spacing, 1.5e-6);
 }
 
@@ -115,6 +117,30 @@ TEST(CaseReader, CrossKeyChecks) {
                 .find("isothermal"),
             std::string::npos);
   EXPECT_NE(errorOf("[physics]\nsolid_pressure = \"mirrored\"\n").find("extrapolated"), std::string::npos);
+  // Scenes that cannot be what the user meant (issue 14, item 7); the bad-input corpus runs them through the
+  // CLI.
+  EXPECT_NE(errorOf("[droplet]\nimpact_angle = 90\n").find("never touches"), std::string::npos);
+  EXPECT_EQ(errorOf("[droplet]\nimpact_angle = 89.9\n"), "");
+  EXPECT_NE(errorOf("[droplet]\ntemperature = 2949.0\n").find("droplet.temperature"), std::string::npos);
+  EXPECT_EQ(errorOf("[droplet]\ntemperature = 2949.0\n[physics]\nphase = \"none\"\n"), "");
+  EXPECT_EQ(errorOf("[droplet]\ntemperature = 2950.0\n"), "");
+  EXPECT_NE(
+      errorOf("[numerics]\ndensity = \"continuity\"\nsmoothing_ratio = 1.2\n[physics]\nsurface_tension = "
+              "\"csf\"\n")
+          .find("numerics.smoothing_ratio"),
+      std::string::npos);
+  EXPECT_EQ(
+      errorOf("[numerics]\ndensity = \"continuity\"\nsmoothing_ratio = 1.3\n[physics]\nsurface_tension = "
+              "\"csf\"\n"),
+      "");
+  // 20,001 frames: one more than output.max_frames allows; raising the limit accepts them.
+  EXPECT_NE(errorOf("[time]\nend = 2e-2\noutput_interval = 1e-6\n").find("20001 frames"), std::string::npos);
+  EXPECT_EQ(errorOf("[time]\nend = 2e-2\noutput_interval = 1e-6\n[output]\nmax_frames = 20001\n"), "");
+  EXPECT_EQ(errorOf("[time]\nend = 1.9999e-2\noutput_interval = 1e-6\n"), "");
+  for (const char* name : {"", "../x", "a/b", ".x", "a b"})
+    EXPECT_NE(errorOf("name = \"" + std::string(name) + "\"\n").find("name"), std::string::npos) << name;
+  EXPECT_EQ(errorOf("name = \"run_45deg-1.5um+skin\"\n"), "");
+  EXPECT_NE(errorOf("name = \"" + std::string(101, 'n') + "\"\n").find("at most 100"), std::string::npos);
 }
 
 TEST(CaseReader, ResolvedCaseReadsBackToTheSameCase) {

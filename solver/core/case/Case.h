@@ -136,8 +136,9 @@ struct PhysicsSpec {
 };
 
 struct OutputSpec {
-  std::string directory;   ///< relative to the working directory (default: out/<name>)
-  bool write_wall = true;  ///< write substrate/wall particles (Kind = 1)
+  std::string directory;    ///< relative to the working directory (default: out/<name>)
+  bool write_wall = true;   ///< write substrate/wall particles (Kind = 1)
+  long max_frames = 20000;  ///< refuse a case that would write more frames (a mistyped interval)
 };
 
 struct Case {

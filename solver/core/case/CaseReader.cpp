@@ -262,6 +262,11 @@ void readArrayOfTables(Reader& r, const toml::table& root, const std::string& na
 
 Case readFromTable(toml::table root, const std::string& file, const std::string& base_dir,
                    const std::vector<KeyOverride>& overrides) {
+  // An empty file is a mistake (a wrong path, an unsaved editor), not a request for the defaults.
+  if (root.empty())
+    throw CaseError(file, 0, "",
+                    "the case file has no keys; copy one from cases/ (every key is listed in "
+                    "docs/case-format.md)");
   std::set<std::string> overridden;
   for (const auto& o : overrides) {
     if (!caseSchema().find(o.path))
@@ -279,9 +284,11 @@ Case readFromTable(toml::table root, const std::string& file, const std::string&
   // The material file first, so that the case's own material keys override it.
   if (const toml::node* m = root.at_path("material.file").node()) {
     if (!m->is_string()) r.fail(*m, "material.file", "expected a string path");
-    const fs::path mpath = fs::path(base_dir) / m->as_string()->get();
+    const fs::path mpath = (fs::path(base_dir) / m->as_string()->get()).lexically_normal();
     if (!fs::exists(mpath))
       r.fail(*m, "material.file", "material file '" + mpath.string() + "' does not exist");
+    if (fs::is_directory(mpath))
+      r.fail(*m, "material.file", "'" + mpath.string() + "' is a folder; expected a material .toml file");
     toml::table mt;
     try {
       mt = toml::parse_file(mpath.string());
@@ -292,6 +299,14 @@ Case readFromTable(toml::table root, const std::string& file, const std::string&
     Reader mr(mpath.string(), {});
     std::map<std::string, int> mlines;
     mr.readTable(mt, materialSchema(), "", c.material, mlines);
+    // A material file is the whole material: a key it lacks would silently keep the built-in YSZ value.
+    std::string missing;
+    for (const auto& k : materialSchema().keys())
+      if (!mlines.count(k.path)) missing += (missing.empty() ? "" : ", ") + k.path;
+    if (!missing.empty())
+      throw CaseError(mpath.string(), 0, "",
+                      "incomplete material file (material.file of " + file + "): missing " + missing +
+                          " (a material file must give every property; see cases/materials/ysz.toml)");
   }
 
   r.readTable(root, caseSchema(), "", c, lines, {"fluid_box", "wall_box"});

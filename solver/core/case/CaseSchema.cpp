@@ -47,7 +47,9 @@ Schema<Case> makeCaseSchema() {
       "format_version", [](C& c) -> int& { return c.format_version; },
       "case format version (this build reads 1)", 1, 1);
   s.string(
-      "name", [](C& c) -> std::string& { return c.name; }, "run name; default output folder is out/<name>");
+      "name", [](C& c) -> std::string& { return c.name; },
+      "run name: the .pvd's file name and the default output folder out/<name>; letters, digits, '.', "
+      "'_', '-', '+', at most 100 characters, not starting with '.'");
   s.integer<int>(
       "dimension", [](C& c) -> int& { return c.dimension; }, "2 (x-z plane) or 3", 2, 3);
 
@@ -344,6 +346,11 @@ Schema<Case> makeCaseSchema() {
   s.boolean(
       "output.write_wall", [](C& c) -> bool& { return c.output.write_wall; },
       "write wall particles (Kind = 1) into frames");
+  s.integer<long>(
+      "output.max_frames", [](C& c) -> long& { return c.output.max_frames; },
+      "most frames a run may write (time.end / time.output_interval + 1); a guard against a mistyped "
+      "interval filling the disk: raise it to write more",
+      1, 1e9);
   return s;
 }
 

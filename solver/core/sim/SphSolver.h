@@ -52,6 +52,8 @@ class SphSolver final : public Simulation {
   const TaitEos& eos() const { return eos_; }
   const NeighbourSearch<D>& search() const { return search_; }
   /// The dt the next step would take and the limit that governs it.
+  /// Every stability limit on dt (core and models) as name -> dt, at the current state.
+  std::vector<std::pair<std::string, double>> dtLimits() const;
   std::pair<double, std::string> nextDt() const;
   /// Recomputes forces (and continuity rates) for the current state (after a test edits particles).
   void refresh() {

@@ -129,7 +129,7 @@ void SphSolver<D, K>::evaluate(double half_dt) {
 }
 
 template <int D, class K>
-std::pair<double, std::string> SphSolver<D, K>::nextDt() const {
+std::vector<std::pair<std::string, double>> SphSolver<D, K>::dtLimits() const {
   DtInputs in;
   in.h = kernel_.h();
   in.sound_speed = eos_.soundSpeed();
@@ -144,7 +144,12 @@ std::pair<double, std::string> SphSolver<D, K>::nextDt() const {
     const DtLimit l = m->dtLimit(ctx);
     limits.emplace_back(l.name, l.dt);
   }
-  return control_.choose(limits);
+  return limits;
+}
+
+template <int D, class K>
+std::pair<double, std::string> SphSolver<D, K>::nextDt() const {
+  return control_.choose(dtLimits());
 }
 
 template <int D, class K>

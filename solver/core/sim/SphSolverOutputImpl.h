@@ -3,6 +3,7 @@
 // the fluid sample / motion access of drivers (Simulation::fluidSample, setFluidMotion).
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "particles/Axes.h"
 #include "sim/SphSolver.h"
@@ -181,6 +182,11 @@ RunEstimate SphSolver<D, K>::estimate() const {
   const auto [dt, gov] = nextDt();
   e.dt = dt;
   e.governing_limit = gov;
+  std::tie(e.stable_dt, e.stable_limit) = control_.chooseAdaptive(dtLimits());
+  const Frame f = frame();
+  e.frame_bytes = static_cast<double>(f.points.size()) * sizeof(double);
+  for (const auto& a : f.point_data)
+    e.frame_bytes += static_cast<double>(a.values.size()) * (a.type == ArrayType::Int32 ? 4 : 8);
   e.sound_speed = eos_.soundSpeed();
   e.steps = static_cast<long>(std::ceil(case_.time.end / dt));
   if (case_.time.max_steps > 0) e.steps = std::min(e.steps, case_.time.max_steps);

@@ -47,6 +47,11 @@ class TimeStepControl {
   /// Picks dt from the limits (or the fixed dt), clamped by max_dt; returns it with its governing name.
   std::pair<double, std::string> choose(const std::vector<std::pair<std::string, double>>& limits) const {
     if (spec_.mode == TimeStepMode::Fixed) return {spec_.dt, "fixed"};
+    return chooseAdaptive(limits);
+  }
+  /// The adaptive choice whatever the mode: the stable dt a fixed dt is compared with (check).
+  std::pair<double, std::string> chooseAdaptive(
+      const std::vector<std::pair<std::string, double>>& limits) const {
     std::pair<double, std::string> best{std::numeric_limits<double>::infinity(), "cfl"};
     for (const auto& [name, dt] : limits)
       if (dt < best.first) best = {dt, name};
