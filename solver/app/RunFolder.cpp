@@ -1,18 +1,34 @@
 #include "RunFolder.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "SplatVersion.h"
 #include "case/CaseReader.h"
 #include "case/ImpactNumbers.h"
+#include "common/AtomicFile.h"
 #include "common/Error.h"
 #include "kernel/KernelConstants.h"
 
 namespace splat {
 namespace fs = std::filesystem;
+
+namespace {
+
+/// True for a .pvd whose data sets live in frames/ (what a run writes; a user's own .pvd elsewhere stays).
+bool indexesRunFrames(const fs::path& pvd) {
+  std::ifstream in(pvd);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("<VTKFile type=\"Collection\"") != std::string::npos &&
+         text.find("file=\"frames/") != std::string::npos;
+}
+
+}  // namespace
 
 std::string versionString() { return std::string(SPLAT_VERSION) + " (git " + SPLAT_GIT_REVISION + ")"; }
 
@@ -29,7 +45,11 @@ RunFolder::RunFolder(std::string dir, const std::string& name, bool force)
       // Remove only what a run writes, so a user's other files survive.
       for (const auto* f : {"run.json", "diagnostics.csv", "case.resolved.toml"})
         fs::remove(fs::path(dir_) / f, ec);
-      fs::remove(fs::path(dir_) / (name_ + ".pvd"), ec);
+      // Every index of frames/ goes with it, also one of an earlier run under another name, which
+      // would otherwise be left pointing at deleted frames.
+      for (const auto& entry : fs::directory_iterator(dir_, ec))
+        if (entry.path().extension() == ".pvd" && indexesRunFrames(entry.path()))
+          fs::remove(entry.path(), ec);
       fs::remove_all(fs::path(dir_) / "frames", ec);
     }
   }
@@ -48,9 +68,7 @@ std::string RunFolder::frameFile(long index) const {
 }
 
 void RunFolder::writeResolvedCase(const Case& c) const {
-  std::ofstream o(fs::path(dir_) / "case.resolved.toml");
-  o << resolvedCaseToml(c);
-  if (!o) throw OutputError("cannot write " + dir_ + "/case.resolved.toml");
+  writeFileAtomically(dir_ + "/case.resolved.toml", resolvedCaseToml(c));
 }
 
 void RunFolder::appendDiagnostics(const Diagnostics& d) {
@@ -60,7 +78,11 @@ void RunFolder::appendDiagnostics(const Diagnostics& d) {
                 d.time, d.step, d.dt, d.mass, d.momentum[0], d.momentum[1], d.momentum[2], d.kinetic_energy,
                 d.internal_energy, d.total_energy, d.substrate_heat, d.max_speed, d.solid_fraction,
                 d.mushy_fraction, d.liquid_fraction);
+  errno = 0;
   diagnostics_ << buf << std::flush;
+  if (!diagnostics_)
+    throw OutputError("cannot append to " + dir_ + "/diagnostics.csv: " +
+                      (errno ? describeWriteError(errno) : std::string("write failed")));
 }
 
 void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
@@ -96,13 +118,7 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
                  {"sommerfeld", n.sommerfeld},
                  {"critical_angle_deg", n.critical_angle * 180.0 / kPi},
                  {"stefan", n.stefan}};
-  const std::string path = dir_ + "/run.json", tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp);
-    o << j.dump(2) << "\n";
-    if (!o) throw OutputError("cannot write " + path);
-  }
-  fs::rename(tmp, path);
+  writeFileAtomically(dir_ + "/run.json", j.dump(2) + "\n");
 }
 
 }  // namespace splat

@@ -22,6 +22,8 @@ const char* runEndName(RunEnd e) {
       return "unstable";
     case RunEnd::StepLimit:
       return "step_limit";
+    case RunEnd::OutputFailed:
+      return "output_failed";
   }
   return "?";
 }
@@ -100,6 +102,9 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
     }
   } catch (const InstabilityError& e) {
     result.end = RunEnd::Unstable;
+    result.message = e.what();
+  } catch (const OutputError& e) {
+    result.end = RunEnd::OutputFailed;
     result.message = e.what();
   }
   if (options.progress) *options.progress << "\n";

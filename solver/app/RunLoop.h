@@ -17,12 +17,12 @@ class FrameSink {
   virtual void write(const Frame& frame, const Diagnostics& diagnostics) = 0;
 };
 
-enum class RunEnd { Completed, Finished, Interrupted, Unstable, StepLimit };
+enum class RunEnd { Completed, Finished, Interrupted, Unstable, StepLimit, OutputFailed };
 const char* runEndName(RunEnd e);
 
 struct RunResult {
   RunEnd end = RunEnd::Completed;
-  std::string message;  ///< instability message when Unstable
+  std::string message;  ///< the reason when Unstable or OutputFailed
   double wall_seconds = 0.0;
   long frames = 0;
 };
@@ -35,6 +35,8 @@ struct RunOptions {
 
 /// Runs `sim` to c.time.end (or until sim.finished(), time.max_steps, a stop request, or an
 /// InstabilityError, which is caught and reported in the result; the last good frame stays on disk).
+/// An OutputError from the sink (a full disk) ends the run as OutputFailed: frames already indexed
+/// stay complete, and the one that could not be written is not indexed.
 RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const RunOptions& options);
 
 }  // namespace splat

@@ -11,6 +11,7 @@
 #include "Commands.h"
 #include "RunFolder.h"
 #include "VtpFrameSink.h"
+#include "common/Error.h"
 
 namespace splat::cli {
 namespace {
@@ -80,7 +81,12 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     info.estimate = sim->estimate();
     info.final_time = sim->time();
     info.steps = sim->stepCount();
-    folder.writeRunJson(c, info);
+    std::string run_json_error;
+    try {
+      folder.writeRunJson(c, info);
+    } catch (const OutputError& e) {  // the disk that stopped the frames may refuse run.json too
+      run_json_error = e.what();
+    }
 
     std::ostream& summary = args->print_dir ? std::cerr : std::cout;
     if (args->print_dir) std::cout << folder.dir() << std::endl;
@@ -94,6 +100,11 @@ void addRunCommand(CLI::App& app, int& exit_code) {
         std::cerr << "error: " << r.message << "; the last good frame is " << folder.pvdPath() << "\n";
         exit_code = kUnstable;
         break;
+      case RunEnd::OutputFailed:
+        std::cerr << "error: " << r.message << "\nthe run stopped at t = " << sim->time() << " s; "
+                  << folder.pvdPath() << " lists the " << r.frames << " complete frames\n";
+        exit_code = kOutput;
+        break;
       case RunEnd::Interrupted:
         std::cerr << "interrupted (signal " << g_signal.load()
                   << "): last frame written at t = " << sim->time() << " s\n";
@@ -101,6 +112,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
         break;
       default:
         exit_code = kOk;
+    }
+    if (!run_json_error.empty()) {
+      std::cerr << "error: " << run_json_error << "\n";
+      if (exit_code == kOk) exit_code = kOutput;
     }
   });
 }

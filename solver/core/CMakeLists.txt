@@ -1,5 +1,6 @@
 # splat_core: the VTK-free physics core (C++17, Eigen, OpenMP).
 add_library(splat_core
+  common/AtomicFile.cpp
   case/CaseSchema.cpp
   case/CaseReader.cpp
   case/CaseValidation.cpp

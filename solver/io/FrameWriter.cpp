@@ -12,9 +12,7 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include <cstdio>
-#include <filesystem>
-
+#include "common/AtomicFile.h"
 #include "common/Error.h"
 
 namespace splat {
@@ -80,10 +78,11 @@ vtkSmartPointer<vtkPolyData> frameToPolyData(const Frame& frame) {
 }
 
 void writeFrameVtp(const Frame& frame, const std::string& path) {
-  const std::string tmp = path + ".tmp";
   auto pd = frameToPolyData(frame);
   auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  w->SetFileName(tmp.c_str());
+  // The writer fills a string and writeFileAtomically puts it on disk: VTK's own file output reports
+  // success on a full disk and leaves a truncated file (issue 14, item 5).
+  w->WriteToOutputStringOn();
   w->SetInputData(pd);
   // Binary (base64, zlib-compressed) inline, not appended: with expat >= 2.5.0-1+deb12u2 (Debian 12
   // security updates: "reparse deferral", CVE-2023-52425) VTK 9.2's reader fails on appended data,
@@ -92,13 +91,8 @@ void writeFrameVtp(const Frame& frame, const std::string& path) {
   w->SetDataModeToBinary();
   w->SetCompressorTypeToZLib();
   w->SetHeaderTypeToUInt64();
-  if (w->Write() != 1) {
-    std::remove(tmp.c_str());
-    throw OutputError("cannot write frame " + path);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  if (w->Write() != 1) throw OutputError("cannot encode frame " + path);
+  writeFileAtomically(path, w->GetOutputString());
 }
 
 }  // namespace splat

@@ -1,6 +1,6 @@
 #pragma once
-// VTK XML PolyData output of solver frames: binary appended, zlib-compressed, one vertex cell per
-// particle; written atomically (temporary file + rename). The only VTK code of the solver.
+// VTK XML PolyData output of solver frames: binary inline (base64), zlib-compressed, one vertex cell per
+// particle; written whole or not at all (common/AtomicFile.h). The only VTK code of the solver.
 #include <vtkSmartPointer.h>
 
 #include <string>

@@ -6,35 +6,34 @@
 #include <regex>
 #include <sstream>
 
+#include "common/AtomicFile.h"
 #include "common/Error.h"
 
 namespace splat {
 
 void PvdIndex::add(double time, const std::string& relative_file) {
   entries_.push_back({time, relative_file});
-  write();
+  try {
+    write();
+  } catch (...) {
+    entries_.pop_back();  // the index on disk does not name it either
+    throw;
+  }
 }
 
 void PvdIndex::write() const {
-  const std::string tmp = path_ + ".tmp";
-  {
-    std::ofstream o(tmp);
-    if (!o) throw OutputError("cannot write " + tmp);
-    o << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-         "  <Collection>\n";
-    char buf[64];
-    for (const auto& e : entries_) {
-      // %.17g round-trips a double exactly.
-      std::snprintf(buf, sizeof buf, "%.17g", e.time);
-      o << "    <DataSet timestep=\"" << buf << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
-    }
-    o << "  </Collection>\n</VTKFile>\n";
-    if (!o) throw OutputError("cannot write " + tmp);
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\"?>\n"
+       "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+       "  <Collection>\n";
+  char buf[64];
+  for (const auto& e : entries_) {
+    // %.17g round-trips a double exactly.
+    std::snprintf(buf, sizeof buf, "%.17g", e.time);
+    o << "    <DataSet timestep=\"" << buf << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path_, ec);
-  if (ec) throw OutputError("cannot rename " + tmp + " to " + path_ + ": " + ec.message());
+  o << "  </Collection>\n</VTKFile>\n";
+  writeFileAtomically(path_, o.str());
 }
 
 std::vector<PvdIndex::Entry> PvdIndex::read(const std::string& path) {

@@ -298,6 +298,51 @@ TEST_F(Cli, AFrameThatBlewUpIsNeverWritten) {
   EXPECT_EQ(vtp, 1u);
 }
 
+TEST_F(Cli, ForceRemovesTheIndexOfAnEarlierRunUnderAnotherName) {
+  const std::string args = "' -o o -q --set time.end=2e-8 --set time.output_interval=1e-8";
+  ASSERT_EQ(run("run '" + smokeCase() + args).code, 0);
+  ASSERT_TRUE(fs::exists(dir_ / "o/smoke-2d.pvd"));
+  write("o/mine.pvd",
+        "<VTKFile type=\"Collection\"><Collection><DataSet file=\"elsewhere/a.vtp\"/>"
+        "</Collection></VTKFile>\n");
+  const auto r = run("run '" + smokeCase() + args + " --force --set name=renamed");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "o/renamed.pvd"));
+  EXPECT_FALSE(fs::exists(dir_ / "o/smoke-2d.pvd")) << "an index of deleted frames was left behind";
+  EXPECT_TRUE(fs::exists(dir_ / "o/mine.pvd")) << "a .pvd that does not index frames/ is not the run's";
+}
+
+// A real full disk: a 300 kB tmpfs (needs the right to mount; skipped where there is none, the
+// /dev/full test FrameWriter.AFullDiskLeavesNoTruncatedFrameAndKeepsTheIndex covers the writer anyway).
+TEST_F(Cli, AFullDiskStopsTheRunWithCompleteFramesOnly) {
+  fs::create_directories(dir_ / "disk");
+  if (std::system(
+          ("mount -t tmpfs -o size=300k tmpfs '" + (dir_ / "disk").string() + "' 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here";
+  const auto r = run("run '" + smokeCase() + "' -o disk/o -q --set time.output_interval=1e-8");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("the disk is full"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("complete frames"), std::string::npos) << r.err;
+  const auto entries = splat::PvdIndex::read((dir_ / "disk/o/smoke-2d.pvd").string());
+  EXPECT_GT(entries.size(), 2u);
+  EXPECT_LT(entries.size(), 101u);
+  std::size_t vtp = 0;
+  for (const auto& f : fs::directory_iterator(dir_ / "disk/o/frames")) {
+    EXPECT_EQ(f.path().extension(), ".vtp") << f.path() << " (a temporary file was left)";
+    ++vtp;
+  }
+  EXPECT_EQ(vtp, entries.size()) << "every frame on disk is indexed, and no more";
+  for (const auto& e : entries) {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((dir_ / "disk/o" / e.file).string().c_str());
+    reader->Update();
+    EXPECT_GT(reader->GetOutput()->GetNumberOfPoints(), 0) << e.file;
+  }
+  for (const auto& f : fs::directory_iterator(dir_ / "disk/o"))
+    EXPECT_NE(f.path().extension(), ".tmp") << f.path();
+  std::system(("umount '" + (dir_ / "disk").string() + "'").c_str());
+}
+
 class CliSignal : public Cli, public ::testing::WithParamInterface<int> {};
 
 // Ctrl-C, and the signals that timeout, Slurm and docker stop send (SIGTERM) or a closed terminal

@@ -15,6 +15,7 @@
 
 #include "FrameWriter.h"
 #include "PvdIndex.h"
+#include "common/Error.h"
 
 using namespace splat;
 namespace fs = std::filesystem;
@@ -122,5 +123,38 @@ TEST(PvdIndex, ListsExactTimesAndStaysValidAfterEachFrame) {
     EXPECT_EQ(e.back().file, "frames/run_00000" + std::to_string(k) + ".vtp");
   }
   EXPECT_FALSE(fs::exists(pvd.path() + ".tmp"));
+  fs::remove_all(dir);
+}
+
+// A full disk (the temporary file is a link to /dev/full, whose writes fail with ENOSPC): the frame and
+// the index each fail with a message that says the disk is full, no truncated file is left in place and
+// the index keeps naming only the frames it named before.
+TEST(FrameWriter, AFullDiskLeavesNoTruncatedFrameAndKeepsTheIndex) {
+  const auto dir = tempDir("full");
+  const std::string vtp = (dir / "f_000001.vtp").string();
+  fs::create_symlink("/dev/full", vtp + ".tmp");
+  try {
+    writeFrameVtp(contractFrame(50), vtp);
+    ADD_FAILURE() << "a frame written to a full disk must throw";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the disk is full"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(vtp), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(vtp)) << "a truncated frame was renamed into place";
+  EXPECT_FALSE(fs::is_symlink(vtp + ".tmp"));
+
+  PvdIndex pvd((dir / "run.pvd").string());
+  pvd.add(0.0, "frames/f_000000.vtp");
+  fs::create_symlink("/dev/full", pvd.path() + ".tmp");
+  EXPECT_THROW(pvd.add(1e-7, "frames/f_000001.vtp"), OutputError);
+  const auto entries = PvdIndex::read(pvd.path());
+  ASSERT_EQ(entries.size(), 1u) << "the index on disk is the last complete one";
+  EXPECT_EQ(entries[0].file, "frames/f_000000.vtp");
+  EXPECT_FALSE(fs::is_symlink(pvd.path() + ".tmp"));
+  // Space again: the next frame is indexed after the first, the failed one is not.
+  pvd.add(2e-7, "frames/f_000002.vtp");
+  const auto after = PvdIndex::read(pvd.path());
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_EQ(after[1].time, 2e-7);
   fs::remove_all(dir);
 }
