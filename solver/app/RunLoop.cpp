@@ -1,5 +1,6 @@
 #include "RunLoop.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -30,14 +31,32 @@ const char* runEndName(RunEnd e) {
 
 namespace {
 
-void printProgress(std::ostream& os, double t, double end, double steps_per_s, double eta_s, long step) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "\r%6.2f %%  t = %.4g s  step %ld  %.0f steps/s  ETA %.0f s   ",
-                100.0 * t / end, t, step, steps_per_s, eta_s);
-  os << buf << std::flush;
+void printProgress(std::ostream& os, bool terminal, double t, double end, double end_progress,
+                   double steps_per_s, double eta_s, long step) {
+  char buf[200];
+  int n = std::snprintf(buf, sizeof buf, "%6.2f %% of time.end  t = %.4g s  step %ld  %.0f steps/s",
+                        100.0 * t / end, t, step, steps_per_s);
+  if (end_progress > 0 && n > 0 && n < static_cast<int>(sizeof buf))
+    n += std::snprintf(buf + n, sizeof buf - n, "  solid %.1f %% (ends when solid)", 100.0 * end_progress);
+  if (n > 0 && n < static_cast<int>(sizeof buf)) {
+    if (eta_s >= 0)
+      std::snprintf(buf + n, sizeof buf - n, "  ETA ~%.0f s", eta_s);
+    else
+      std::snprintf(buf + n, sizeof buf - n, "  ETA ?");
+  }
+  if (terminal)
+    os << "\r" << buf << "   " << std::flush;
+  else
+    os << buf << std::endl;
 }
 
 }  // namespace
+
+double etaSeconds(double wall_s, double time_fraction, double end_progress) {
+  const double p = std::max(time_fraction, end_progress);
+  if (!(p > 0)) return -1.0;
+  return wall_s * (1.0 - std::min(p, 1.0)) / p;
+}
 
 RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const RunOptions& options) {
   using clock = std::chrono::steady_clock;
@@ -95,8 +114,10 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
           last_progress = now;
           const double wall = std::chrono::duration<double>(now - start).count();
           const double rate = (sim.stepCount() - start_step) / wall;
-          const double eta = sim.time() > 0 ? wall * (end - sim.time()) / sim.time() : 0.0;
-          printProgress(*options.progress, sim.time(), end, rate, eta, sim.stepCount());
+          const double end_progress = sim.endProgress();
+          const double eta = etaSeconds(wall, sim.time() / end, end_progress);
+          printProgress(*options.progress, options.progress_on_terminal, sim.time(), end, end_progress, rate,
+                        eta, sim.stepCount());
         }
       }
     }
@@ -107,7 +128,7 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
     result.end = RunEnd::OutputFailed;
     result.message = e.what();
   }
-  if (options.progress) *options.progress << "\n";
+  if (options.progress && options.progress_on_terminal) *options.progress << "\n";
   result.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   return result;
 }

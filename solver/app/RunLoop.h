@@ -29,9 +29,15 @@ struct RunResult {
 
 struct RunOptions {
   const std::atomic<bool>* stop = nullptr;  ///< set by the SIGINT handler
-  std::ostream* progress = nullptr;         ///< progress line target (a terminal), or nullptr
-  double progress_interval_s = 0.5;         ///< wall seconds between progress updates
+  std::ostream* progress = nullptr;         ///< progress line target, or nullptr for none
+  bool progress_on_terminal = true;  ///< true: one line rewritten in place (\r); false: a log line each time
+  double progress_interval_s = 0.5;  ///< wall seconds between progress updates
 };
+
+/// Wall seconds left, from the wall time so far and the progress made: the larger of the share of
+/// time.end reached and the physics' own end progress (a run that stops at solidification is not
+/// timed to time.end). Negative when nothing is known yet.
+double etaSeconds(double wall_s, double time_fraction, double end_progress);
 
 /// Runs `sim` to c.time.end (or until sim.finished(), time.max_steps, a stop request, or an
 /// InstabilityError, which is caught and reported in the result; the last good frame stays on disk).

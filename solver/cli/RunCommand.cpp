@@ -66,7 +66,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     auto previous_hup = std::signal(SIGHUP, onInterrupt);
     RunOptions ro;
     ro.stop = &g_stop;
-    ro.progress = (!args->quiet && isatty(STDERR_FILENO)) ? &std::cerr : nullptr;
+    // On a terminal one line rewritten in place; into a log (Slurm, nohup, a pipe) a line every 10 s.
+    ro.progress = args->quiet ? nullptr : &std::cerr;
+    ro.progress_on_terminal = isatty(STDERR_FILENO);
+    ro.progress_interval_s = ro.progress_on_terminal ? 0.5 : 10.0;
     const RunResult r = runSimulation(*sim, c, sink, ro);
     std::signal(SIGINT, previous_int);
     std::signal(SIGTERM, previous_term);

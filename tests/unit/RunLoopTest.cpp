@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <sstream>
 
 #include "OutputSchedule.h"
 #include "RunLoop.h"
@@ -127,4 +128,38 @@ TEST(RunLoop, StepLimit) {
   c.time.max_steps = 10;
   EXPECT_EQ(runSimulation(sim, c, sink, {}).end, RunEnd::StepLimit);
   EXPECT_EQ(sim.stepCount(), 10);
+}
+
+TEST(RunLoop, EtaCountsToThePhysicsEndWhenItComesFirst) {
+  // 10 s for 10 % of time.end: 90 s to time.end; but half the splat is solid, and the run ends when
+  // it all is: 10 s more.
+  EXPECT_DOUBLE_EQ(etaSeconds(10.0, 0.1, 0.0), 90.0);
+  EXPECT_DOUBLE_EQ(etaSeconds(10.0, 0.1, 0.5), 10.0);
+  EXPECT_DOUBLE_EQ(etaSeconds(10.0, 0.5, 0.1), 10.0);
+  EXPECT_DOUBLE_EQ(etaSeconds(10.0, 1.0, 0.0), 0.0);
+  EXPECT_LT(etaSeconds(0.0, 0.0, 0.0), 0.0);  // nothing known yet
+}
+
+TEST(RunLoop, ProgressIntoALogIsOneLinePerUpdate) {
+  ScriptedSimulation sim(1e-8);
+  RecordingSink sink;
+  std::ostringstream log;
+  RunOptions o;
+  o.progress = &log;
+  o.progress_on_terminal = false;
+  o.progress_interval_s = 0.0;  // every step
+  runSimulation(sim, timing(1e-7, 5e-8), sink, o);
+  const std::string s = log.str();
+  EXPECT_EQ(s.find('\r'), std::string::npos) << s;
+  std::size_t lines = 0;
+  for (char ch : s) lines += ch == '\n';
+  EXPECT_GE(lines, 5u) << s;
+  EXPECT_NE(s.find("% of time.end  t = "), std::string::npos) << s;
+  EXPECT_NE(s.find("ETA ~"), std::string::npos) << s;
+  std::ostringstream tty;
+  o.progress = &tty;
+  o.progress_on_terminal = true;
+  ScriptedSimulation sim2(1e-8);
+  runSimulation(sim2, timing(1e-7, 5e-8), sink, o);
+  EXPECT_NE(tty.str().find('\r'), std::string::npos);
 }

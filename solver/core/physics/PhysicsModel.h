@@ -71,6 +71,9 @@ class PhysicsModel {
   virtual void diagnostics(const Context&, Diagnostics&) const {}
   /// True when the model says the run is over (e.g. everything solid).
   virtual bool finished(const Context&) const { return false; }
+  /// How far finished() is from becoming true, 0 to 1 (the progress line's ETA); 0 when the model
+  /// does not end runs.
+  virtual double endProgress(const Context&) const { return 0.0; }
   /// True when the model holds every fluid particle frozen (all solid, or the quiescent splat
   /// frozen by the phase model): the stepper then drops the hydrodynamic dt limits (cfl, viscous,
   /// force) and only the models' limits (thermal) remain.

@@ -50,6 +50,9 @@ class Simulation {
   virtual double lastDt() const = 0;
   /// True when the physics says the run is over before time.end (e.g. fully solid).
   virtual bool finished() const { return false; }
+  /// How far the physics' own end condition is, 0 to 1 (e.g. the solid share when the run stops at
+  /// complete solidification); 0 when only time.end ends the run.
+  virtual double endProgress() const { return 0.0; }
   virtual Frame frame() const = 0;
   virtual Diagnostics diagnostics() const = 0;
   virtual DtStatistics dtStatistics() const = 0;

@@ -37,6 +37,7 @@ class SphSolver final : public Simulation {
   long stepCount() const override { return steps_; }
   double lastDt() const override { return last_dt_; }
   bool finished() const override;
+  double endProgress() const override;
   Frame frame() const override;
   Diagnostics diagnostics() const override;
   DtStatistics dtStatistics() const override { return control_.statistics(); }

@@ -202,6 +202,14 @@ void SphSolver<D, K>::step() {
 }
 
 template <int D, class K>
+double SphSolver<D, K>::endProgress() const {
+  const Context ctx = context(last_dt_);
+  double p = 0.0;
+  for (const auto& m : models_) p = std::max(p, m->endProgress(ctx));
+  return p;
+}
+
+template <int D, class K>
 bool SphSolver<D, K>::finished() const {
   const Context ctx = context(last_dt_);
   for (const auto& m : models_)

@@ -75,6 +75,20 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   }
   void beforeForces(Context& ctx) override { apply(ctx); }
 
+  /// The solid share of the particles finished() waits for (not ejected).
+  double endProgress(const Context& ctx) const override {
+    if (!stop_) return 0.0;
+    const auto& ph = ctx.particles.fields.values(f_.phase);
+    const auto& ej = ctx.particles.fields.values(ejected_);
+    std::size_t solid = 0, counted = 0;
+    for (std::size_t i = 0; i < ctx.particles.fluidCount(); ++i) {
+      if (ej[i] != 0.0) continue;
+      ++counted;
+      solid += ph[i] == static_cast<double>(Phase::Solid);
+    }
+    return counted ? static_cast<double>(solid) / static_cast<double>(counted) : 1.0;
+  }
+
   bool finished(const Context& ctx) const override {
     if (!stop_) return false;
     const auto& ph = ctx.particles.fields.values(f_.phase);
