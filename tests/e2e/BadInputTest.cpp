@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,48 @@ TEST_P(BadCase, IsRefusedByCheckAndRunWithItsReason) {
     EXPECT_NE(err.find(GetParam().substr(0, GetParam().size() - 5)), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(dir_ / "o")) << sub << " wrote output for a refused case";
     EXPECT_FALSE(fs::exists(dir_ / "out")) << sub << " wrote output for a refused case";
+  }
+}
+
+struct BadFrame {
+  std::string file;
+  int exit_code;
+  std::string message;
+};
+
+std::vector<BadFrame> frameCorpus() {
+  std::vector<BadFrame> out;
+  std::ifstream in(kCorpus.parent_path() / "frames/expected.tsv");
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto a = line.find('\t'), b = line.find('\t', a + 1);
+    out.push_back({line.substr(0, a), std::stoi(line.substr(a + 1, b - a - 1)), line.substr(b + 1)});
+  }
+  return out;
+}
+
+class BadFrameInput : public BadCase {};
+
+// `metrics` on frames and indexes that break the frame contract: the exit code, and the reason on the
+// first line of stderr (no VTK pipeline dump before it), naming the array or frame.
+TEST_F(BadFrameInput, MetricsRefusesWithOneClearLine) {
+  const auto corpus = frameCorpus();
+  ASSERT_GE(corpus.size(), 8u);
+  for (const auto& f : corpus) {
+    const fs::path file = kCorpus.parent_path() / "frames" / f.file;
+    ASSERT_TRUE(fs::exists(file)) << file;
+    std::string err;
+    const int code = run("metrics '" + file.string() + "' -o m.csv --json m.json", err);
+    EXPECT_EQ(code, f.exit_code) << f.file << "\n" << err;
+    if (f.exit_code == 0) {
+      fs::remove(dir_ / "m.csv");
+      continue;
+    }
+    EXPECT_EQ(err.rfind("error: metrics: ", 0), 0u) << f.file << ": the reason must come first\n" << err;
+    const std::string first = err.substr(0, err.find('\n'));
+    EXPECT_NE(first.find(f.message), std::string::npos) << f.file << "\n" << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << f.file << ": one line\n" << err;
+    EXPECT_FALSE(fs::exists(dir_ / "m.csv")) << f.file;
   }
 }
 

@@ -134,12 +134,13 @@ std::vector<char> dropletMask(vtkPointSet* data)
 {
   const vtkIdType n = data->GetNumberOfPoints();
   std::vector<char> mask(static_cast<std::size_t>(n), 1);
-  if (vtkDataArray* kind = data->GetPointData()->GetArray("Kind"))
-  {
-    const auto range = vtk::DataArrayValueRange<1>(kind);
-    for (vtkIdType i = 0; i < n; ++i)
-      mask[i] = range[i] == 0 ? 1 : 0;
-  }
+  if (n == 0)
+    return mask;
+  // Required: without it substrate particles would be counted as droplet (a flat "splat" of the
+  // substrate's width).
+  const auto range = vtk::DataArrayValueRange<1>(requiredArray(data, "Kind"));
+  for (vtkIdType i = 0; i < n; ++i)
+    mask[i] = range[i] == 0 ? 1 : 0;
   return mask;
 }
 

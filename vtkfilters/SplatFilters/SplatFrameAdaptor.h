@@ -31,10 +31,10 @@ public:
 metrics::FrameInfo readFrameInfo(vtkDataObject* data, vtkMultiProcessController* controller);
 
 /// The droplet particles (Kind == 0, every particle if Kind is absent) of this rank's piece.
-/// Mass, Density, LiquidFraction and Phase are required (FrameError names the missing one).
+/// Mass, Density, LiquidFraction, Phase and Kind are required (FrameError names the missing one).
 metrics::FrameDroplets extractDroplets(vtkPointSet* data, const metrics::FrameInfo& info);
 
-/// Droplet flags of the input points (Kind == 0) in input order.
+/// Droplet flags of the input points (Kind == 0) in input order; Kind is required (FrameError).
 std::vector<char> dropletMask(vtkPointSet* data);
 
 /// Every rank's droplets concatenated in rank order, on every rank; `offset` receives the index

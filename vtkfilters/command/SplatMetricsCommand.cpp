@@ -1,12 +1,14 @@
 #include "SplatMetricsCommand.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <vector>
 
 #include "metrics/MetricsTable.h"
@@ -15,8 +17,13 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
+#include "vtkOutputWindow.h"
+#include "vtkSmartPointer.h"
 #include "vtkSplatMetrics.h"
+#include "vtkStringOutputWindow.h"
 #include "vtkTable.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
@@ -27,18 +34,38 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Collects the text of VTK error events, which otherwise only reach the output window.
+// "ERROR: In vtkSplatMetrics.cxx, line 138\nvtkSplatMetrics (0x55...): frame has no point array 'Kind'"
+// -> "frame has no point array 'Kind'": the reason, without VTK's source location and object address.
+std::string reasonOf(std::string msg) {
+  if (msg.rfind("ERROR: In ", 0) == 0 && msg.find('\n') != std::string::npos)
+    msg = msg.substr(msg.find('\n') + 1);
+  if (const auto p = msg.find(" (0x"); p != std::string::npos && p < 64) {
+    const auto q = msg.find("): ", p);
+    if (q != std::string::npos) msg = msg.substr(q + 3);
+  }
+  while (!msg.empty() && std::isspace(static_cast<unsigned char>(msg.back()))) msg.pop_back();
+  return msg;
+}
+
+// Collects the reasons of VTK error events, which otherwise only reach the output window. The
+// executives' own "returned failure for request" dump (a dozen lines of vtkInformation) follows every
+// such error and says nothing more: it is swallowed.
 struct ErrorCollector {
   std::string text;
   vtkNew<vtkCallbackCommand> callback;
+  vtkNew<vtkCallbackCommand> silence;
   ErrorCollector() {
     callback->SetClientData(this);
     callback->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
       auto* self = static_cast<ErrorCollector*>(client);
-      if (call) self->text += (self->text.empty() ? "" : "; ") + std::string(static_cast<const char*>(call));
+      if (call) self->text += (self->text.empty() ? "" : "; ") + reasonOf(static_cast<const char*>(call));
     });
+    silence->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
   }
-  void watch(vtkAlgorithm* a) { a->AddObserver(vtkCommand::ErrorEvent, callback); }
+  void watch(vtkAlgorithm* a) {
+    a->AddObserver(vtkCommand::ErrorEvent, callback);
+    a->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, silence);
+  }
 };
 
 metrics::MetricsTable toTable(vtkTable* t) {
@@ -96,10 +123,44 @@ std::vector<SeriesEntry> readPvd(const fs::path& pvd) {
   return out;
 }
 
+// While it lives, whatever VTK would print to the terminal is kept here instead (the XML parser inside
+// a reader reports through the output window, not through an observable algorithm): a failure then
+// gives one line with its reason, not a page of VTK output before it.
+class CapturedOutputWindow {
+ public:
+  CapturedOutputWindow()
+      : previous_(vtkOutputWindow::GetInstance()), previous_level_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    vtkOutputWindow::SetInstance(window_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);  // ParaView's VTK also logs each error itself
+  }
+  ~CapturedOutputWindow() {
+    vtkOutputWindow::SetInstance(previous_);
+    vtkLogger::SetStderrVerbosity(previous_level_);
+  }
+  CapturedOutputWindow(const CapturedOutputWindow&) = delete;
+  CapturedOutputWindow& operator=(const CapturedOutputWindow&) = delete;
+  /// The reason of the XML parser's error ("Error parsing XML in stream at line 53, ..."), if any.
+  std::string parserError() const {
+    const std::string text = window_->GetOutput();
+    const auto p = text.find("Error parsing XML");
+    if (p == std::string::npos) return "";
+    return reasonOf(text.substr(p, text.find('\n', p) - p));
+  }
+
+ private:
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  vtkLogger::Verbosity previous_level_;
+  vtkNew<vtkStringOutputWindow> window_;
+};
+
 // One metrics row (vtkSplatMetrics) of a frame; fills `names` on the first call.
 std::vector<double> frameRow(const SeriesEntry& entry, std::vector<std::string>& names) {
-  if (!fs::is_regular_file(entry.file))
-    throw MetricsInputError("metrics: frame '" + entry.file.string() + "' does not exist");
+  CapturedOutputWindow output;
+  if (!fs::is_regular_file(entry.file)) {
+    std::ostringstream when;
+    if (!std::isnan(entry.time)) when << " (listed at t = " << entry.time << " s)";
+    throw MetricsInputError("metrics: frame '" + entry.file.string() + "'" + when.str() + " does not exist");
+  }
   ErrorCollector errors;
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(entry.file.string().c_str());
@@ -110,9 +171,13 @@ std::vector<double> frameRow(const SeriesEntry& entry, std::vector<std::string>&
   filter->SetInputConnection(reader->GetOutputPort());
   filter->Update();
   vtkTable* table = filter->GetOutput();
-  if (!errors.text.empty() || table->GetNumberOfRows() != 1)
-    throw MetricsInputError("metrics: frame '" + entry.file.string() +
-                            "': " + (errors.text.empty() ? "no metrics computed" : errors.text));
+  if (!errors.text.empty() || table->GetNumberOfRows() != 1) {
+    const std::string parser = output.parserError();
+    throw MetricsInputError("metrics: frame '" + entry.file.string() + "': " +
+                            (!parser.empty()       ? "not a complete .vtp file (" + parser + ")"
+                             : errors.text.empty() ? "no metrics computed"
+                                                   : errors.text));
+  }
   const metrics::MetricsTable one = toTable(table);
   if (names.empty()) names = one.names;
   std::vector<double> row = one.rows.front();
