@@ -56,7 +56,8 @@ def parse_args(argv):
     p.add_argument("--every", type=int, default=1, metavar="N", help="render every N-th frame (default 1)")
     p.add_argument("--size", type=parse_size, default=(1280, 720), metavar="WxH", help="pixels (default 1280x720)")
     p.add_argument("--montage-times", default="auto", metavar="T1,T2,...",
-                   help="times in µs for the montage (nearest frames), 'auto' (6 spread over the run) or 'none'")
+                   help="times in µs for the montage (nearest frames), 'auto' (6 where the kinetic energy and the "
+                        "solid fraction change, from diagnostics.csv; evenly in time without it) or 'none'")
     p.add_argument("--movie", dest="movie", action="store_true", default=True, help="encode a movie with ffmpeg (default)")
     p.add_argument("--no-movie", dest="movie", action="store_false")
     p.add_argument("--plugin", metavar="PATH", help="SplatSPH plugin library (default: found next to this script)")
@@ -65,7 +66,7 @@ def parse_args(argv):
     p.add_argument("--section-width", type=float, metavar="M",
                    help="half-thickness of the section slab in m (default: one ParticleSpacing)")
     p.add_argument("--temperature-range", type=float, nargs=2, metavar=("TMIN", "TMAX"),
-                   help="colour range in K (default: range of the droplet over the run)")
+                   help="colour range in K (default: the substrate's temperature to the droplet's highest)")
     a = p.parse_args(argv)
     if a.every < 1:
         p.error("--every must be >= 1 (got %d)" % a.every)
@@ -133,25 +134,93 @@ def select_montage_times(spec, times):
     return out
 
 
+def check_frames_exist(run):
+    """Every DataSet the .pvd lists must exist: ParaView would abort (or render blank) on a missing one."""
+    import xml.etree.ElementTree as ET
+    try:
+        root = ET.parse(run).getroot()
+    except ET.ParseError as e:
+        raise RenderError("%s: not a complete .pvd file (%s)" % (run, e))
+    files = [d.get("file") for d in root.iter("DataSet")]
+    if not files or None in files:
+        raise RenderError("%s: lists no frames (DataSet elements with a 'file' attribute)" % run)
+    base = os.path.dirname(os.path.abspath(run))
+    missing = [f for f in files if not os.path.isfile(f if os.path.isabs(f) else os.path.join(base, f))]
+    if missing:
+        raise RenderError("%s: %d of %d frames are missing: %s%s" % (
+            run, len(missing), len(files), ", ".join(missing[:3]), ", ..." if len(missing) > 3 else ""))
+
+
+def activity_montage(run, times, n=6):
+    """Frame indices for an automatic montage where the flow changes, not evenly in time.
+
+    From the run's diagnostics.csv (next to the .pvd): the cumulative change of kinetic energy and of
+    solid fraction, each normalised to 1 over the run, split into n - 1 equal parts; the first and the
+    last frame are always in. A splat that freezes early then gets its panels during the impact
+    instead of five of six after it has set. None when there is no usable diagnostics file.
+    """
+    import csv
+    path = os.path.join(os.path.dirname(os.path.abspath(run)), "diagnostics.csv")
+    try:
+        with open(path) as f:
+            rows = [(float(r["time"]), float(r["kinetic_energy"]), float(r["solid_fraction"])) for r in csv.DictReader(f)]
+    except (OSError, KeyError, ValueError):
+        return None
+    if len(rows) < 2 or len(times) < 2:
+        return None
+    progress = [0.0] * len(rows)
+    for col in (1, 2):
+        steps = [abs(rows[k][col] - rows[k - 1][col]) for k in range(1, len(rows))]
+        total = sum(steps)
+        if total > 0:
+            acc = 0.0
+            for k, s in enumerate(steps, start=1):
+                acc += s / total
+                progress[k] += acc
+    if progress[-1] <= 0:
+        return None
+    wanted = []
+    for j in range(n):
+        target = progress[-1] * j / (n - 1)
+        k = next(k for k in range(len(rows)) if progress[k] >= target - 1e-12)
+        t = rows[k][0]
+        wanted.append(min(range(len(times)), key=lambda i: abs(times[i] - t)))
+    wanted[0], wanted[-1] = 0, len(times) - 1  # the start and the final state are always shown
+    return sorted(set(wanted))
+
+
 def main(argv):
     args = parse_args(argv)
     if not os.path.isfile(args.run):
         raise RenderError("%s: no such file (give the run's .pvd index, e.g. out/smoke-2d/smoke-2d.pvd)" % args.run)
     if not args.run.lower().endswith(".pvd"):
         raise RenderError("%s: not a .pvd file (give the run's index, e.g. out/smoke-2d/smoke-2d.pvd)" % args.run)
+    check_frames_exist(args.run)
+    try:
+        os.makedirs(args.output, exist_ok=True)
+        probe = os.path.join(args.output, ".splat-render-write-test")
+        open(probe, "w").close()
+        os.remove(probe)
+    except OSError as e:
+        raise RenderError("cannot write to the output folder %s: %s" % (args.output, e.strerror or e))
     from splat_scene import Scene  # imports paraview.simple
 
     plugin = find_plugin(args.plugin)
     scene = Scene(args, plugin, find_preset)
     times = scene.times
     indices = list(range(0, len(times), args.every))
-    montage_indices = select_montage_times(args.montage_times, times)
+    montage_indices = None
+    if args.montage_times == "auto":
+        montage_indices = activity_montage(args.run, times)
+    if montage_indices is None:
+        montage_indices = select_montage_times(args.montage_times, times)
     render_indices = sorted(set(indices) | set(montage_indices))
     os.makedirs(args.output, exist_ok=True)
     tag = "-" + args.color
     for view in scene.views:
         os.makedirs(os.path.join(args.output, view + tag), exist_ok=True)
     manifest = {"run": os.path.abspath(args.run), "color": args.color, "size": list(args.size),
+                "temperature_range": getattr(scene, "temperature_range_used", None),
                 "views": {}, "frames": [], "plugin": plugin, "montages": {}, "movies": {}}
     start = wallclock.time()
     for i in render_indices:

@@ -49,6 +49,9 @@ def apply_preset(lut, path, value_range=None):
         lut.AutomaticRescaleRangeMode = "Never"
         lut.ColorSpace = preset.get("ColorSpace", "RGB")
         lut.RGBPoints = [v if k % 4 else lo + (v - x0) / (x1 - x0) * (hi - lo) for k, v in enumerate(pts)]
+        # Marks the range as chosen: otherwise ColorBy() rescales a LUT it first meets to the data
+        # range of that frame, and the range given here (or --temperature-range) is lost.
+        lut.ScalarRangeInitialized = 1
     if "NanColor" in preset:
         lut.NanColor = preset["NanColor"]
     return lut
@@ -118,6 +121,12 @@ class Scene:
                 b[2 * k + 1] = max(b[2 * k + 1], fb[2 * k + 1])
             tr = self.droplet.PointData["Temperature"].GetRange()
             self.temperature_range = [min(self.temperature_range[0], tr[0]), max(self.temperature_range[1], tr[1])]
+            # The substrate's temperature is the bottom of the scale: a droplet that has hardly cooled
+            # then shows as hot, not as noise stretched over a fraction of a kelvin.
+            self.substrate.UpdatePipeline(self.times[i])
+            if self.substrate.GetDataInformation().GetNumberOfPoints() > 0:
+                sr = self.substrate.PointData["Temperature"].GetRange()
+                self.temperature_range[0] = min(self.temperature_range[0], sr[0])
         if b[0] == float("inf"):
             raise RenderError("%s: no droplet particles (Kind == 0) in the run" % self.args.run)
         b[4] = min(b[4], -2.0 * self.spacing)
@@ -129,8 +138,11 @@ class Scene:
         if self.args.color == "phase":
             return apply_preset(pv.GetColorTransferFunction("Phase"), self.find_preset("SplatSPH_Phase.json"))
         lo, hi = self.args.temperature_range or self.temperature_range
-        if not hi > lo:
-            hi = lo + 1.0
+        if not hi - lo >= 1.0:
+            # No substrate and an isothermal droplet: centre a 200 K window on it (never sub-kelvin noise).
+            mid = 0.5 * (lo + hi)
+            lo, hi = mid - 100.0, mid + 100.0
+        self.temperature_range_used = [lo, hi]
         return apply_preset(pv.GetColorTransferFunction("Temperature"),
                             self.find_preset("SplatSPH_Temperature.json"), (lo, hi))
 
@@ -152,6 +164,8 @@ class Scene:
         if colored:
             pv.ColorBy(d, ("POINTS", "Phase" if self.args.color == "phase" else "Temperature"))
             d.LookupTable = self.lut
+            if self.args.color == "temperature":
+                self.lut.RescaleTransferFunction(*self.temperature_range_used)
         else:
             d.ColorArrayName = ["POINTS", ""]
             d.AmbientColor = SUBSTRATE_COLOR

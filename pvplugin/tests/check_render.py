@@ -55,9 +55,9 @@ def count(img, rgb):
     return int(np.sum(np.all(np.abs(img - rgb) <= TOLERANCE, axis=2)))
 
 
-def render(launcher, run, out, color, views):
+def render(launcher, run, out, color, views, extra=()):
     cmd = [launcher, run, "-o", out, "--views", views, "--color", color, "--size", "%dx%d" % (WIDTH, HEIGHT),
-           "--shading", "flat", "--no-movie", "--montage-times", "auto"]
+           "--shading", "flat", "--no-movie", "--montage-times", "auto"] + list(extra)
     print("+ " + " ".join(cmd))
     res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
     print(res.stdout)
@@ -136,6 +136,15 @@ def main():
     p_img = read_png(manifest["frames"][0]["files"][views[0]])
     check(t_img.shape == p_img.shape, "temperature image has the same size")
     check(np.mean(np.any(t_img != p_img, axis=2)) > 0.005, "temperature colouring differs from phase colouring")
+    lo, hi = temp["temperature_range"]
+    check(hi - lo >= 1.0, "default temperature range %.6g..%.6g K spans at least 1 K (not round-off noise)" % (lo, hi))
+    # --temperature-range must reach the colour map (ParaView's ColorBy used to rescale it to the data).
+    narrow = render(a.launcher, a.run, os.path.join(a.out, "temperature-narrow"), "temperature", views[0],
+                    ["--temperature-range", "%.17g" % (hi + 1000.0), "%.17g" % (hi + 2000.0)])
+    check(narrow["temperature_range"] == [hi + 1000.0, hi + 2000.0], "--temperature-range is recorded")
+    n_img = read_png(narrow["frames"][0]["files"][views[0]])
+    check(np.mean(np.any(n_img != t_img, axis=2)) > 0.001,
+          "--temperature-range above every particle changes the colours (every droplet particle at the map's bottom)")
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 

@@ -61,6 +61,23 @@ def main(launcher, run_pvd):
         for extra, text in cases:
             rc, err = run([launcher, run_pvd, "-o", os.path.join(tmp, "out")] + extra, env)
             check(rc == 2 and text in err, "%s: exit 2 with %r (got %d: %r)" % (" ".join(extra), text, rc, err[-300:]))
+        # a .pvd that lists a frame that is not there: refused before ParaView aborts on it
+        import xml.etree.ElementTree as ET
+        tree = ET.parse(run_pvd)
+        collection = tree.getroot().find("Collection")
+        base = os.path.dirname(os.path.abspath(run_pvd))
+        for d in collection.iter("DataSet"):
+            d.set("file", os.path.join(base, d.get("file")))
+        ET.SubElement(collection, "DataSet", timestep="1", group="", part="0", file=os.path.join(tmp, "gone.vtp"))
+        holed = os.path.join(tmp, "holed.pvd")
+        tree.write(holed)
+        rc, err = run([launcher, holed, "-o", os.path.join(tmp, "out-holed")], env)
+        check(rc == 2 and "frames are missing" in err and "gone.vtp" in err,
+              "missing frame: exit 2 naming it (got %d: %r)" % (rc, err[-300:]))
+        check(not os.path.exists(os.path.join(tmp, "out-holed")), "missing frame: no output folder made")
+        rc, err = run([launcher, run_pvd, "-o", "/proc/splat-render-test"], env)
+        check(rc == 2 and "cannot write to the output folder /proc/splat-render-test" in err and "Traceback" not in err,
+              "unwritable -o: exit 2, one line, no traceback (got %d: %r)" % (rc, err[-300:]))
         rc, err = run([launcher, os.path.join(tmp, "missing.pvd"), "-o", os.path.join(tmp, "out")], env)
         check(rc == 2 and "missing.pvd" in err, "missing run: exit 2 naming the file (got %d: %r)" % (rc, err[-300:]))
         rc, err = run([launcher, run_pvd, "-o", os.path.join(tmp, "out"), "--plugin", os.path.join(tmp, "no.so")], env)
