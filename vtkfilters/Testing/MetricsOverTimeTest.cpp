@@ -105,6 +105,33 @@ TEST(SplatMetrics, DepositLeavesOutParticlesMarkedEjected) {
   }
 }
 
+// The phase front is the deposit's: a solid-under-liquid drop 40 dx up, marked Ejected (frozen ejecta
+// in flight or parked at the ejecta box), must not lift the front height (issue 14, item 2: 84 um
+// over a 7 um deposit).
+TEST(SplatMetrics, FrontHeightLeavesOutTheEjecta) {
+  for (int marked : {1, 0}) {
+    splat::metrics::FrameDroplets s;
+    s.info = frameInfo(3, dx, 20 * dx);
+    addBlock(s, {-8 * dx, -8 * dx, 0.5 * dx}, 17, 17, 1, 0.0, 0);  // solid row on the substrate
+    addBlock(s, {-8 * dx, -8 * dx, 1.5 * dx}, 17, 17, 1, 1.0, 2);  // liquid row over it: front ~ dx
+    const std::size_t splat = s.size();
+    addBlock(s, {40 * dx, -3 * dx, 40.5 * dx}, 7, 7, 1, 0.0, 0);  // the same pair 40 dx up
+    addBlock(s, {40 * dx, -3 * dx, 41.5 * dx}, 7, 7, 1, 1.0, 2);
+    for (std::size_t i = splat; i < s.size(); ++i) s.ejected[i] = marked;
+    vtkNew<vtkSplatMetrics> f;
+    f->SetController(nullptr);
+    f->SetInputData(makeFrame(s));
+    f->Update();
+    vtkTable* t = f->GetOutput();
+    if (marked) {
+      EXPECT_NEAR(cell(t, "FrontHeightMean", 0), 1.0 * dx, 0.5 * dx);
+      EXPECT_LT(cell(t, "FrontHeightMax", 0), 2.0 * dx);
+    } else {  // not ejecta: part of the deposit, and its front counts
+      EXPECT_GT(cell(t, "FrontHeightMax", 0), 35.0 * dx);
+    }
+  }
+}
+
 TEST(MetricsCommand, WritesTheCsvAndTheSummaryWithAllKeys) {
   const fs::path pvd = writeSeries("command");
   const fs::path csv = pvd.parent_path() / "out.csv", json = pvd.parent_path() / "summary.json";

@@ -80,6 +80,26 @@ TEST(MetricsTable, SolidificationTimeIsTheSplatsNotTheEjectas) {
   EXPECT_TRUE(summarize(tableOf({empty}))["solidification_time"].is_null());
 }
 
+// Every value says what it was computed on, and every null value why it is null (issue 14, item 2).
+TEST(MetricsTable, EveryValueHasABasisAndEveryNullAReason) {
+  const nlohmann::json liquid =
+      summarize(tableOf({row(0.0, 10, 5, 0, 0.0, false, 3), row(1e-5, 12, 0, 1, 0.2, true, 3)}));
+  for (const auto& [key, value] : liquid.items()) {
+    if (key == "basis" || key == "null_reasons" || key == "frames" || key == "time_final") continue;
+    EXPECT_TRUE(liquid["basis"].contains(key)) << key << " has no basis";
+    EXPECT_EQ(value.is_null(), liquid["null_reasons"].contains(key)) << key;
+  }
+  EXPECT_NE(liquid["basis"]["solidification_time"].get<std::string>().find("Ejected"), std::string::npos);
+  EXPECT_NE(liquid["basis"]["front_height_final"].get<std::string>().find("deposit"), std::string::npos);
+  const std::string why = liquid["null_reasons"]["solidification_time"];
+  EXPECT_NE(why.find("still has 1 of its 20 particles liquid or mushy"), std::string::npos) << why;
+  MetricsRow empty = row(0.0, 10, 0, 0, 1.0, true, 3);
+  empty.deposit = 0;
+  EXPECT_NE(summarize(tableOf({empty}))["null_reasons"]["solidification_time"].get<std::string>().find(
+                "nothing is deposited"),
+            std::string::npos);
+}
+
 TEST(MetricsTable, CsvHasTheHeaderAndEmptyFieldsForNaN) {
   std::ostringstream out;
   writeCsv(tableOf({row(0.5, 10, 5, 0, 0.0, false)}), out);

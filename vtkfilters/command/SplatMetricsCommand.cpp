@@ -185,7 +185,13 @@ std::vector<double> frameRow(const SeriesEntry& entry, std::vector<std::string>&
   return row;
 }
 
-std::string show(const nlohmann::json& v) { return v.is_null() ? "n/a" : v.dump(); }
+// A summary value for the log; a null one with its reason.
+std::string show(const nlohmann::json& summary, const char* key) {
+  const nlohmann::json& v = summary[key];
+  if (!v.is_null()) return v.dump();
+  const auto& why = summary["null_reasons"];
+  return why.contains(key) ? "n/a (" + why[key].get<std::string>() + ")" : "n/a";
+}
 
 }  // namespace
 
@@ -225,13 +231,13 @@ int runMetricsCommand(const std::string& input, const std::string& csv, const st
   log << "metrics: " << t.rows.size() << " frame(s) of " << input << "\n"
       << "  table   " << csvPath.string() << "\n"
       << "  summary " << jsonPath.string() << "\n"
-      << "  flattening ratio final " << show(summary["flattening_ratio_final"]) << ", max "
-      << show(summary["flattening_ratio_max"]) << "; aspect ratio final "
-      << show(summary["aspect_ratio_final"]) << "\n"
-      << "  splashed " << show(summary["splashed"]) << ", fragments " << show(summary["fragments"])
-      << ", ejected mass fraction " << show(summary["ejected_mass_fraction"]) << "\n"
-      << "  solidification time " << show(summary["solidification_time"]) << ", front height final "
-      << show(summary["front_height_final"]) << "\n";
+      << "  flattening ratio final " << show(summary, "flattening_ratio_final") << ", max "
+      << show(summary, "flattening_ratio_max") << "; aspect ratio final "
+      << show(summary, "aspect_ratio_final") << "\n"
+      << "  splashed " << show(summary, "splashed") << ", fragments " << show(summary, "fragments")
+      << ", ejected mass fraction " << show(summary, "ejected_mass_fraction") << "\n"
+      << "  solidification time " << show(summary, "solidification_time") << ", front height final "
+      << show(summary, "front_height_final") << "\n";
   return 0;
 }
 

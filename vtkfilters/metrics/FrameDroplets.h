@@ -42,6 +42,19 @@ struct FrameDroplets {
     phase.push_back(ph);
     ejected.push_back(ej);
   }
+  /// The particles [first, first + keep.size()) with keep[i - first] set (a rank's share of a mask
+  /// computed on the gathered set), with the same frame info.
+  FrameDroplets subset(const std::vector<char>& keep, std::size_t first = 0) const {
+    FrameDroplets out;
+    out.info = info;
+    out.ejectedKnown = ejectedKnown;
+    for (std::size_t i = 0; i < size(); ++i)
+      if (i + first < keep.size() && keep[i + first]) {
+        const double* x = point(i);
+        out.add({x[0], x[1], x[2]}, mass[i], density[i], liquidFraction[i], phase[i], ejected[i]);
+      }
+    return out;
+  }
 };
 
 }  // namespace splat::metrics

@@ -21,7 +21,11 @@ struct MetricsTable {
 void writeCsv(const MetricsTable& table, std::ostream& out);
 
 /// The summary: flattening_ratio_final/max, aspect_ratio_final, splashed, ejected_mass_fraction,
-/// fragments, solidification_time, front_height_final and a few more (NaN becomes null).
+/// fragments, solidification_time, front_height_final and a few more (NaN becomes null), with
+/// "basis" (what each value was computed on) and "null_reasons" (why each null value is null).
 nlohmann::json summarize(const MetricsTable& table);
+
+/// Key -> what the summary value is computed on (the particles, the frame, the rule).
+nlohmann::json summaryBasis();
 
 }  // namespace splat::metrics

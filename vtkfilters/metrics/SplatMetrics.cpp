@@ -8,6 +8,23 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
+std::vector<char> depositMask(const FrameDroplets& set, const std::vector<int>& labels,
+                              const FragmentResult& fragments) {
+  // With the Ejected array the solver's rule for physics.stop_when_solid (in the box over the
+  // substrate and, once the splat is frozen, chained to it by kernel supports).
+  std::vector<char> mask(set.size(), 0);
+  const auto& clusters = fragments.clusters;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set.ejectedKnown) {
+      mask[i] = set.ejected[i] == 0;
+    } else {
+      const int l = labels[i];
+      mask[i] = l >= 0 && static_cast<std::size_t>(l) < clusters.size() && clusters[l].touchesSubstrate;
+    }
+  }
+  return mask;
+}
+
 MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels, const HeightStats& front,
                           const MetricsOptions& options) {
   MetricsRow row;
@@ -25,17 +42,9 @@ MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labe
   }
   for (int k = 0; k < 3; ++k) row.centroid[k] = m > 0.0 ? c[k] / m : kNaN;
   row.phases = computePhaseFractions(set);
-  // The deposit. With the solver's Ejected array: every droplet particle it has not frozen as
-  // ejecta (its rule for physics.stop_when_solid: in the box over the substrate and, once the splat
-  // is frozen, chained to it by kernel supports). Without: every cluster touching the substrate.
-  const auto& clusters = row.fragments.clusters;
-  auto inDeposit = [&](std::size_t i) {
-    if (set.ejectedKnown) return set.ejected[i] == 0;
-    const int l = labels[i];
-    return l >= 0 && static_cast<std::size_t>(l) < clusters.size() && clusters[l].touchesSubstrate;
-  };
+  const std::vector<char> deposit = depositMask(set, labels, row.fragments);
   for (std::size_t i = 0; i < set.size(); ++i)
-    if (inDeposit(i)) {
+    if (deposit[i]) {
       ++row.deposit;
       if (set.phase[i] != 0) ++row.depositUnsolid;
     }

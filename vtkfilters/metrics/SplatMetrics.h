@@ -33,7 +33,14 @@ struct MetricsRow {
   std::size_t depositUnsolid = 0;  ///< ... of them mushy or liquid
 };
 
-/// Metrics of `set` given its cluster labels; `front` comes from the phase-front filter.
+/// The deposit, one flag per particle of `set`. With the solver's Ejected array: every droplet
+/// particle it has not frozen as ejecta; without it: every cluster touching the substrate. The
+/// solidification time, and the phase front, are the deposit's.
+std::vector<char> depositMask(const FrameDroplets& set, const std::vector<int>& labels,
+                              const FragmentResult& fragments);
+
+/// Metrics of `set` given its cluster labels; `front` comes from the phase-front filter (computed on
+/// the deposit: depositMask).
 MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labels, const HeightStats& front,
                           const MetricsOptions& options);
 
