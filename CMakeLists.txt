@@ -9,6 +9,8 @@ option(SPLAT_WITH_VTK "Build the VTK I/O layer, the filters and the ParaView plu
 option(SPLAT_BUILD_PLUGIN "Build the SplatSPH ParaView plugin (needs SPLAT_WITH_VTK)" ON)
 option(SPLAT_WERROR "Treat compiler warnings as errors" OFF)
 option(SPLAT_BUILD_TESTS "Build the test suite" ON)
+option(SPLAT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (.ci/run's VTK-free build)" OFF)
+option(SPLAT_FUZZ "Build the libFuzzer target of the case parser (needs clang; tests/fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +23,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+if(SPLAT_SANITIZE)
+  # Every target, so that a bad access anywhere (core, tests, the libraries they share) is caught;
+  # any UB report stops the test (no recovery), so a clean run means none was found.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SPLAT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the parser it calls
+endif()
 include(SplatWarnings)
 include(SplatVersion)
 include(SplatTesting)

@@ -10,6 +10,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth qttools5-dev qtxmlpatterns5-dev-tools
   python3-matplotlib python3-scipy  # splat_zoom.py figures; the VOF reference's scripts (tests/data/reference/vof)
+  clang libomp-dev libclang-rt-14-dev  # .ci/run's libFuzzer build of the case parser (tests/fuzz)
 )
 
 missing=()

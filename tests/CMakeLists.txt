@@ -8,6 +8,9 @@ endif()
 add_subdirectory(core)
 add_subdirectory(thermal)
 add_subdirectory(bench)
+if(SPLAT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The C++ sources follow the repository's .clang-format files (root: Google, 110 columns;
 # vtkfilters/SplatFilters: VTK's style). Registered where clang-format is installed.

@@ -161,7 +161,9 @@ void SphSolver<D, K>::kick(double dt_half) {
 
 template <int D, class K>
 void SphSolver<D, K>::step() {
-  auto [dt, governing] = nextDt();
+  const auto next = nextDt();  // not a structured binding: the lambdas below capture dt (C++17)
+  double dt = next.first;
+  const std::string& governing = next.second;
   const double remaining = step_limit_ - time_;
   if (remaining > 0 && remaining < dt * (1.0 + 1e-9))
     dt = remaining;
