@@ -13,6 +13,11 @@ splat_gtest(splat_thermal_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLIC
   EjectaRuleTest.cpp
 )
 
+# The extreme-scene matrix (issue 14, item 10): runs through the run loop of splat_app.
+splat_gtest(splat_extreme_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLICY=PASSIVE LIBS splat_app SOURCES
+  ExtremeScenesTest.cpp
+)
+
 # Surface tension after calibration (uses the calibration procedure of splat_app).
 splat_gtest(splat_surface_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLICY=PASSIVE LIBS splat_app SOURCES
   SurfaceTensionTest.cpp
