@@ -5,18 +5,12 @@
 #include <sstream>
 
 #include "common/Error.h"
+#include "common/NumberText.h"
 #include "kernel/KernelConstants.h"
 
 namespace splat {
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
 
 std::string wholeNumber(double v) {
   std::ostringstream o;
@@ -61,8 +55,8 @@ void validateCase(const Case& c, const KeyLocator& where) {
            "it; use an angle below 90");
     if (c.physics.phase == PhaseModelType::Enthalpy && c.droplet.temperature < c.material.melting_temperature)
       fail("droplet.temperature",
-           number(c.droplet.temperature) +
-               " K is below material.melting_temperature = " + number(c.material.melting_temperature) +
+           numberText(c.droplet.temperature) +
+               " K is below material.melting_temperature = " + numberText(c.material.melting_temperature) +
                " K: the droplet is solid before it lands (this solver models molten droplets); raise it, "
                "or set physics.phase = \"none\" for a liquid without freezing");
     if (c.dimension == 2 && c.droplet.shape == DropletShape::Sphere)
@@ -89,8 +83,9 @@ void validateCase(const Case& c, const KeyLocator& where) {
   if (const double frames = std::ceil(c.time.end / c.time.output_interval - 1e-9) + 1;
       frames > static_cast<double>(c.output.max_frames))
     fail("time.output_interval",
-         number(c.time.output_interval) + " s gives " + wholeNumber(frames) + " frames to time.end = " +
-             number(c.time.end) + " s, more than output.max_frames = " + std::to_string(c.output.max_frames) +
+         numberText(c.time.output_interval) + " s gives " + wholeNumber(frames) +
+             " frames to time.end = " + numberText(c.time.end) +
+             " s, more than output.max_frames = " + std::to_string(c.output.max_frames) +
              "; raise time.output_interval (or output.max_frames to write them all)");
   if (c.numerics.density_diffusion > 0 && c.numerics.density == DensityModel::Summation)
     fail("numerics.density_diffusion", "delta-SPH diffusion needs numerics.density = \"continuity\"");
@@ -112,7 +107,7 @@ void validateCase(const Case& c, const KeyLocator& where) {
   // surface force").
   if (c.physics.surface_tension == SurfaceTensionModel::Csf && c.numerics.smoothing_ratio < 1.3)
     fail("numerics.smoothing_ratio",
-         number(c.numerics.smoothing_ratio) +
+         numberText(c.numerics.smoothing_ratio) +
              " is too small for surface_tension = \"csf\": its curvature needs h/dx >= 1.3 (1.5 with "
              "wendland_c2 is the measured setting)");
   if (c.physics.phase == PhaseModelType::Enthalpy && c.material.melting_temperature <= 0)
