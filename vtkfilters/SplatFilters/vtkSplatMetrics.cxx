@@ -1,9 +1,13 @@
 #include "vtkSplatMetrics.h"
 
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 #include <vector>
 
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
@@ -131,6 +135,26 @@ int vtkSplatMetrics::RequestData(
   splat::metrics::MetricsRow row;
   try
   {
+    // A frame with no field data at all is not a SplatSPH frame but an empty one: the reader found
+    // its file missing or unreadable. Say which, rather than "no ParticleSpacing".
+    vtkDataSet* ds = vtkDataSet::SafeDownCast(input);
+    if (ds && ds->GetNumberOfPoints() == 0 &&
+      (!ds->GetFieldData() || ds->GetFieldData()->GetNumberOfArrays() == 0))
+    {
+      std::ostringstream what;
+      what << "the frame";
+      if (this->OverTime && !state.TimeSteps.empty())
+      {
+        what << " at t = " << state.TimeSteps[state.CurrentIndex] << " s (time step "
+             << state.CurrentIndex + 1 << " of " << state.TimeSteps.size() << ")";
+      }
+      else if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+      {
+        what << " at t = " << input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) << " s";
+      }
+      what << " is empty: its file is missing or unreadable (the reader names it)";
+      throw std::runtime_error(what.str());
+    }
     row = splat::vtkadapt::computeFrameMetrics(input, this->Controller, options);
   }
   catch (const std::exception& e)

@@ -10,6 +10,8 @@
 #include "FilterTestUtilities.h"
 #include "SplatMetricsCommand.h"
 #include "SyntheticFrame.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkPVDReader.h"
 #include "vtkSplatMetrics.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -80,6 +82,40 @@ TEST(SplatMetricsOverTime, OneRowPerStepWithExactTimesAndSpreadingSpeed) {
   f->Modified();
   f->Update();
   EXPECT_EQ(f->GetOutput()->GetNumberOfRows(), 3);
+}
+
+// Collects the messages of the error events of the algorithms it watches.
+struct ErrorRecorder {
+  std::string text;
+  vtkNew<vtkCallbackCommand> callback;
+  ErrorRecorder() {
+    callback->SetClientData(this);
+    callback->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+      if (call)
+        static_cast<ErrorRecorder*>(client)->text += std::string(static_cast<const char*>(call)) + "\n";
+    });
+  }
+  void watch(vtkAlgorithm* a) { a->AddObserver(vtkCommand::ErrorEvent, callback); }
+};
+
+// A .pvd that lists a frame whose file is gone: the error names the time step, not a field it lacks
+// (issue 14, item 8: the plugin's Splat Metrics Over Time gave 0 rows and "no ParticleSpacing").
+TEST(SplatMetricsOverTime, AMissingFrameIsNamedByItsTime) {
+  const fs::path pvd = writeSeries("holed");
+  fs::remove(pvd.parent_path() / "frames/holed_000001.vtp");
+  vtkNew<vtkPVDReader> reader;
+  reader->SetFileName(pvd.string().c_str());
+  vtkNew<vtkSplatMetrics> f;
+  f->SetController(nullptr);
+  f->SetInputConnection(reader->GetOutputPort());
+  f->OverTimeOn();
+  ErrorRecorder errors;
+  errors.watch(f);
+  errors.watch(reader);
+  f->Update();
+  EXPECT_NE(errors.text.find("the frame at t = 1e-06 s (time step 2 of 3) is empty"), std::string::npos)
+      << errors.text;
+  EXPECT_EQ(errors.text.find("ParticleSpacing"), std::string::npos) << errors.text;
 }
 
 // A solid splat plus a liquid lump on the substrate far downstream: the lump is deposit unless the
