@@ -28,14 +28,18 @@ class NeighbourSearch {
   void setWallWallPairs(bool on) { wall_wall_ = on; }
   bool wallWallPairs() const { return wall_wall_; }
 
-  /// Counting sort of fluid and wall particles into cells.
+  /// Counting sort of fluid and wall particles into cells. A retired fluid particle
+  /// (ParticleSet::retired) gets the sentinel cell cellCount(), which the sort leaves out: no cell
+  /// range holds it, so no list can name it and the pair scan needs no test for it.
   void sortIntoCells(const ParticleSet<D>& ps) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
     fitToParticles(grid_, ps);
     cell_.resize(n);
+    const auto retired_cell = static_cast<std::uint32_t>(grid_.cellCount());
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(grid_.cellOf(ps.x[i]));
+    for (long i = 0; i < n; ++i)
+      cell_[i] = i < nf && ps.retired[i] ? retired_cell : static_cast<std::uint32_t>(grid_.cellOf(ps.x[i]));
     countingSort(cell_, grid_.cellCount(), 0, nf, fluid_start_, fluid_sorted_);
     countingSort(cell_, grid_.cellCount(), nf, n, wall_start_, wall_sorted_);
   }
@@ -103,7 +107,6 @@ class NeighbourSearch {
           const std::uint32_t* sorted = r < nr_fluid ? fluid_sorted_.data() : wall_sorted_.data();
           for (std::uint32_t q = range[2 * r]; q < range[2 * r + 1]; ++q) {
             const std::uint32_t j = sorted[q];
-            if (r < nr_fluid && ps.retired[j]) continue;
             const Vec d = grid_.separation(xi, ps.x[j]);
             if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) {
               if (k < cap) out[k] = j;
@@ -197,12 +200,15 @@ class NeighbourSearch {
   }
   static void countingSort(const std::vector<std::uint32_t>& cell, long nc, long first, long last,
                            std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& sorted) {
+    // cell[i] == nc: retired (sortIntoCells), in no cell.
     start.assign(nc + 1, 0);
-    for (long i = first; i < last; ++i) ++start[cell[i] + 1];
+    for (long i = first; i < last; ++i)
+      if (cell[i] < static_cast<std::uint32_t>(nc)) ++start[cell[i] + 1];
     for (long c = 0; c < nc; ++c) start[c + 1] += start[c];
-    sorted.resize(last - first);
+    sorted.resize(start[nc]);
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (long i = first; i < last; ++i) sorted[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+    for (long i = first; i < last; ++i)
+      if (cell[i] < static_cast<std::uint32_t>(nc)) sorted[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   CellGrid<D> grid_;
