@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "FrameCheck.h"
 #include "OutputSchedule.h"
@@ -67,8 +68,10 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
   const double end = c.time.end;
 
   double last_frame_time = -1.0;
-  // A frame faster than the stepper's own bound (StabilityGuard) is a blow-up, not a flow.
-  const double max_speed = StabilityGuard::kMaxMach * sim.estimate().sound_speed;
+  // A frame faster than the stepper's own bound (StabilityGuard) is a blow-up, not a flow; without a
+  // sound speed there is no such bound.
+  const double c0 = sim.soundSpeed();
+  const double max_speed = c0 > 0 ? StabilityGuard::kMaxMach * c0 : std::numeric_limits<double>::infinity();
   auto emit = [&] {
     const Frame f = sim.frame();
     checkFrame(f, max_speed);

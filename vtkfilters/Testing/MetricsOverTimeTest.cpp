@@ -13,7 +13,9 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkPVDReader.h"
+#include "vtkSmartPointer.h"
 #include "vtkSplatMetrics.h"
+#include "vtkTable.h"
 #include "vtkXMLPolyDataWriter.h"
 
 namespace {
@@ -57,14 +59,31 @@ fs::path writeSeries(const std::string& name) {
   return dir / (name + ".pvd");
 }
 
-TEST(SplatMetricsOverTime, OneRowPerStepWithExactTimesAndSpreadingSpeed) {
-  const fs::path pvd = writeSeries("overtime");
-  vtkNew<vtkPVDReader> reader;
-  reader->SetFileName(pvd.string().c_str());
+/// The metrics table of one frame, serial.
+vtkSmartPointer<vtkTable> metricsOf(const splat::metrics::FrameDroplets& s) {
   vtkNew<vtkSplatMetrics> f;
   f->SetController(nullptr);
-  f->SetInputConnection(reader->GetOutputPort());
-  f->OverTimeOn();
+  f->SetInputData(makeFrame(s));
+  f->Update();
+  return f->GetOutput();
+}
+
+/// vtkSplatMetrics over every time step of a .pvd, serial (not yet updated).
+struct OverTimePipeline {
+  vtkNew<vtkPVDReader> reader;
+  vtkNew<vtkSplatMetrics> metrics;
+  explicit OverTimePipeline(const fs::path& pvd) {
+    reader->SetFileName(pvd.string().c_str());
+    metrics->SetController(nullptr);
+    metrics->SetInputConnection(reader->GetOutputPort());
+    metrics->OverTimeOn();
+  }
+};
+
+TEST(SplatMetricsOverTime, OneRowPerStepWithExactTimesAndSpreadingSpeed) {
+  const fs::path pvd = writeSeries("overtime");
+  OverTimePipeline p(pvd);
+  vtkSplatMetrics* f = p.metrics;
   f->Update();
   vtkTable* t = f->GetOutput();
   ASSERT_EQ(t->GetNumberOfRows(), 3);
@@ -103,15 +122,11 @@ struct ErrorRecorder {
 TEST(SplatMetricsOverTime, AMissingFrameIsNamedByItsTime) {
   const fs::path pvd = writeSeries("holed");
   fs::remove(pvd.parent_path() / "frames/holed_000001.vtp");
-  vtkNew<vtkPVDReader> reader;
-  reader->SetFileName(pvd.string().c_str());
-  vtkNew<vtkSplatMetrics> f;
-  f->SetController(nullptr);
-  f->SetInputConnection(reader->GetOutputPort());
-  f->OverTimeOn();
+  OverTimePipeline p(pvd);
+  vtkSplatMetrics* f = p.metrics;
   ErrorRecorder errors;
   errors.watch(f);
-  errors.watch(reader);
+  errors.watch(p.reader);
   f->Update();
   EXPECT_NE(errors.text.find("the frame at t = 1e-06 s (time step 2 of 3) is empty"), std::string::npos)
       << errors.text;
@@ -128,11 +143,7 @@ TEST(SplatMetrics, DepositLeavesOutParticlesMarkedEjected) {
     const std::size_t splat = s.size();
     addEllipse(s, 2 * dx, 2 * dx, 0.0, 1, 60 * dx, 0.0, 2);  // liquid lump, one row
     for (std::size_t i = splat; i < s.size(); ++i) s.ejected[i] = marked;
-    vtkNew<vtkSplatMetrics> f;
-    f->SetController(nullptr);
-    f->SetInputData(makeFrame(s));
-    f->Update();
-    vtkTable* t = f->GetOutput();
+    const vtkSmartPointer<vtkTable> t = metricsOf(s);
     const double lump = static_cast<double>(s.size() - splat);
     EXPECT_GT(lump, 0.0);
     EXPECT_EQ(cell(t, "DepositParticles", 0), marked ? double(splat) : double(s.size())) << marked;
@@ -154,11 +165,7 @@ TEST(SplatMetrics, FrontHeightLeavesOutTheEjecta) {
     addBlock(s, {40 * dx, -3 * dx, 40.5 * dx}, 7, 7, 1, 0.0, 0);  // the same pair 40 dx up
     addBlock(s, {40 * dx, -3 * dx, 41.5 * dx}, 7, 7, 1, 1.0, 2);
     for (std::size_t i = splat; i < s.size(); ++i) s.ejected[i] = marked;
-    vtkNew<vtkSplatMetrics> f;
-    f->SetController(nullptr);
-    f->SetInputData(makeFrame(s));
-    f->Update();
-    vtkTable* t = f->GetOutput();
+    const vtkSmartPointer<vtkTable> t = metricsOf(s);
     if (marked) {
       EXPECT_NEAR(cell(t, "FrontHeightMean", 0), 1.0 * dx, 0.5 * dx);
       EXPECT_LT(cell(t, "FrontHeightMax", 0), 2.0 * dx);

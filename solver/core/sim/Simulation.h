@@ -57,6 +57,8 @@ class Simulation {
   virtual Diagnostics diagnostics() const = 0;
   virtual DtStatistics dtStatistics() const = 0;
   virtual RunEstimate estimate() const = 0;
+  /// The artificial sound speed c0, m/s (0 when the simulation has none).
+  virtual double soundSpeed() const { return 0.0; }
   /// Pair interactions evaluated so far (benchmarks).
   virtual double pairEvaluations() const { return 0.0; }
   /// The fluid particles' positions and the named scalar per-particle fields: "Pressure",

@@ -42,6 +42,7 @@ class SphSolver final : public Simulation {
   Diagnostics diagnostics() const override;
   DtStatistics dtStatistics() const override { return control_.statistics(); }
   RunEstimate estimate() const override;
+  double soundSpeed() const override { return eos_.soundSpeed(); }
   double pairEvaluations() const override { return pair_evaluations_; }
   FluidSample fluidSample(const std::vector<std::string>& fields = {}) const override;
   void setFluidMotion(const std::vector<double>& velocities, double mu) override;
