@@ -1,6 +1,7 @@
 # splat_core: the VTK-free physics core (C++17, Eigen, OpenMP).
 add_library(splat_core
   common/AtomicFile.cpp
+  common/StateArchive.cpp
   case/CaseSchema.cpp
   case/CaseReader.cpp
   case/CaseValidation.cpp

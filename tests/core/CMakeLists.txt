@@ -26,3 +26,9 @@ splat_gtest(splat_physics_tests LABEL physics ENVIRONMENT OMP_NUM_THREADS=1 SOUR
   SlidingFilmTest.cpp
   ImpactVofTest.cpp
 )
+
+# Checkpoint state (issue 14, item 9): a restored simulation continues bit for bit. Default threads:
+# the continuation must match with the same thread count, threaded reductions included.
+splat_gtest(splat_restart_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLICY=PASSIVE SOURCES
+  RestartStateTest.cpp
+)

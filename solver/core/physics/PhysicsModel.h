@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "case/Case.h"
+#include "common/StateArchive.h"
 #include "neighbour/NeighbourSearch.h"
 #include "output/Frame.h"
 #include "particles/ParticleSet.h"
@@ -78,6 +79,12 @@ class PhysicsModel {
   /// frozen by the phase model): the stepper then drops the hydrodynamic dt limits (cfl, viscous,
   /// force) and only the models' limits (thermal) remain.
   virtual bool hydrodynamicsStopped(const Context&) const { return false; }
+  /// The model's own state that is not in a particle field and that a later step reads (running
+  /// sums, clocks, per-cell stores), under keys starting with `prefix`: a checkpoint restores it bit
+  /// for bit, so a restarted run continues exactly (sim/SphSolverImpl.h, saveState). Values a step
+  /// recomputes before it reads them need not be saved.
+  virtual void saveState(StateArchive&, const std::string& /*prefix*/) const {}
+  virtual void loadState(const StateArchive&, const std::string& /*prefix*/) {}
 };
 
 }  // namespace splat

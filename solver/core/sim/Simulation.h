@@ -6,6 +6,7 @@
 #include <string>
 
 #include "case/Case.h"
+#include "common/StateArchive.h"
 #include "output/Frame.h"
 #include "time/DtStatistics.h"
 
@@ -61,6 +62,17 @@ class Simulation {
   virtual double soundSpeed() const { return 0.0; }
   /// Pair interactions evaluated so far (benchmarks).
   virtual double pairEvaluations() const { return 0.0; }
+  /// The complete state between two steps, bit for bit: a simulation built from the same case that
+  /// loads it continues exactly as this one would (checkpoints, app/Checkpoint.h). loadState throws
+  /// StateError naming what does not match (another case, another particle count).
+  virtual void saveState(StateArchive& a) const {
+    (void)a;
+    throw std::logic_error("this Simulation cannot be checkpointed");
+  }
+  virtual void loadState(const StateArchive& a) {
+    (void)a;
+    throw std::logic_error("this Simulation cannot be restored");
+  }
   /// The fluid particles' positions and the named scalar per-particle fields: "Pressure",
   /// "Density", "Mass" (frame-contract names) or a field a model registered (e.g. the
   /// pairwise-cosine model's "PairVirialPressure"). Throws std::invalid_argument for an unknown name.

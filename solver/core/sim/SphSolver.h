@@ -46,6 +46,8 @@ class SphSolver final : public Simulation {
   double pairEvaluations() const override { return pair_evaluations_; }
   FluidSample fluidSample(const std::vector<std::string>& fields = {}) const override;
   void setFluidMotion(const std::vector<double>& velocities, double mu) override;
+  void saveState(StateArchive& a) const override;
+  void loadState(const StateArchive& a) override;
 
   // For tests and the benchmark driver.
   const ParticleSet<D>& particles() const { return ps_; }

@@ -6,6 +6,7 @@
 
 #include "common/Error.h"
 #include "particles/Axes.h"
+#include "particles/ParticleState.h"
 #include "physics/ModelFactory.h"
 #include "physics/PairLoop.h"
 #include "sim/SphSolver.h"
@@ -201,6 +202,49 @@ void SphSolver<D, K>::step() {
   for (auto& m : models_) m->kick(ctx2, 0.5 * dt);
   updateContinuityRates();  // density.afterStep at x_{n+1}, v_{n+1}, a_{n+1}, for the next step
   control_.record(dt, governing);
+}
+
+// What a step reads that it does not recompute first: the particles (every field: rates such as
+// drho and dudt, surface normals for the shift), the clock, the maxima of the last force evaluation
+// (the next dt), the dt record, and each model's own state. The neighbour lists are rebuilt from the
+// positions: they are a function of the positions and the particle order alone (NeighbourSearch.h).
+template <int D, class K>
+void SphSolver<D, K>::saveState(StateArchive& a) const {
+  saveParticles(ps_, a, "particles/");
+  a.putDoubles("solver/time_lastdt_pairs", std::vector<double>{time_, last_dt_, pair_evaluations_});
+  a.putDoubles("solver/max_speed_accel_nu", std::vector<double>{max_speed_, max_accel_, max_nu_});
+  a.putInt("solver/steps", steps_);
+  a.putDouble("solver/sound_speed", eos_.soundSpeed());
+  control_.saveState(a, "dt/");
+  std::string names;
+  for (const auto& m : models_) {
+    names += m->name() + "\n";
+    m->saveState(a, "model/" + m->name() + "/");
+  }
+  a.putText("solver/models", names);
+}
+
+template <int D, class K>
+void SphSolver<D, K>::loadState(const StateArchive& a) {
+  std::string names;
+  for (const auto& m : models_) names += m->name() + "\n";
+  if (a.text("solver/models") != names)
+    throw StateError("the saved state was written with the models\n" + a.text("solver/models") +
+                     "and this case has\n" + names);
+  if (a.getDouble("solver/sound_speed") != eos_.soundSpeed())
+    throw StateError("the saved state has the sound speed " +
+                     std::to_string(a.getDouble("solver/sound_speed")) + " m/s where this case gives " +
+                     std::to_string(eos_.soundSpeed()) + " m/s");
+  loadParticles(ps_, a, "particles/");
+  double t[3], mx[3];
+  a.doublesInto("solver/time_lastdt_pairs", t, 3);
+  a.doublesInto("solver/max_speed_accel_nu", mx, 3);
+  time_ = t[0], last_dt_ = t[1], pair_evaluations_ = t[2];
+  max_speed_ = mx[0], max_accel_ = mx[1], max_nu_ = mx[2];
+  steps_ = a.getInt("solver/steps");
+  control_.loadState(a, "dt/");
+  for (auto& m : models_) m->loadState(a, "model/" + m->name() + "/");
+  search_.update(ps_);
 }
 
 template <int D, class K>

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "case/Case.h"
+#include "common/StateArchive.h"
 #include "time/DtStatistics.h"
 
 namespace splat {
@@ -69,6 +70,35 @@ class TimeStepControl {
     long bin = static_cast<long>(it - edges_.begin()) - 1;
     bin = std::clamp(bin, 0L, static_cast<long>(counts_.size()) - 1);
     ++counts_[bin];
+  }
+
+  /// The record so far (checkpoints: a restarted run's run.json counts every step of the run).
+  void saveState(StateArchive& a, const std::string& prefix) const {
+    a.putInt(prefix + "steps", steps_);
+    a.putDoubles(prefix + "sum_min_max", std::vector<double>{sum_, min_, max_});
+    a.putInts(prefix + "counts", std::vector<std::int64_t>(counts_.begin(), counts_.end()));
+    std::string names;
+    std::vector<std::int64_t> n;
+    for (const auto& [name, count] : governing_) names += name + "\n", n.push_back(count);
+    a.putText(prefix + "governing", names);
+    a.putInts(prefix + "governing_steps", n);
+  }
+  void loadState(const StateArchive& a, const std::string& prefix) {
+    steps_ = a.getInt(prefix + "steps");
+    double smm[3];
+    a.doublesInto(prefix + "sum_min_max", smm, 3);
+    sum_ = smm[0], min_ = smm[1], max_ = smm[2];
+    const auto counts = a.ints(prefix + "counts");
+    if (counts.size() != counts_.size())
+      throw StateError("the saved dt histogram has another number of bins");
+    counts_.assign(counts.begin(), counts.end());
+    const std::string names = a.text(prefix + "governing");
+    const auto n = a.ints(prefix + "governing_steps");
+    governing_.clear();
+    std::size_t start = 0, k = 0;
+    for (std::size_t end; (end = names.find('\n', start)) != std::string::npos && k < n.size();
+         start = end + 1)
+      governing_[names.substr(start, end - start)] = n[k++];
   }
 
   DtStatistics statistics() const {

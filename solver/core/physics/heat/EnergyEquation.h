@@ -118,6 +118,16 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     d.substrate_heat += substrateHeat(ctx.particles);
   }
 
+  void saveState(StateArchive& a, const std::string& prefix) const override {
+    // qmax_: the artificial heat's dt limit reads it before the next step recomputes it.
+    a.putDoubles(prefix + "qmax_wall0_substrate", std::vector<double>{qmax_, wall_energy0_, substrate_heat_});
+  }
+  void loadState(const StateArchive& a, const std::string& prefix) override {
+    double v[3];
+    a.doublesInto(prefix + "qmax_wall0_substrate", v, 3);
+    qmax_ = v[0], wall_energy0_ = v[1], substrate_heat_ = v[2];
+  }
+
   /// Heat taken by the substrate since initialise, J (per unit depth in 2D).
   double substrateHeat(const ParticleSet<D>& ps) const {
     return conducting_ ? wallEnergy(ps) - wall_energy0_ : substrate_heat_;

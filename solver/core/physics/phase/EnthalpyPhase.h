@@ -89,6 +89,15 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     return counted ? static_cast<double>(solid) / static_cast<double>(counted) : 1.0;
   }
 
+  void saveState(StateArchive& a, const std::string& prefix) const override {
+    a.putDoubles(prefix + "quiet_from_frozen_at", std::vector<double>{quiet_from_, frozen_at_});
+  }
+  void loadState(const StateArchive& a, const std::string& prefix) override {
+    double v[2];
+    a.doublesInto(prefix + "quiet_from_frozen_at", v, 2);
+    quiet_from_ = v[0], frozen_at_ = v[1];
+  }
+
   bool finished(const Context& ctx) const override {
     if (!stop_) return false;
     const auto& ph = ctx.particles.fields.values(f_.phase);

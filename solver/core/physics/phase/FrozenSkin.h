@@ -93,6 +93,15 @@ class FrozenSkin final : public PhysicsModel<D, K> {
 
   void beforeForces(Context& ctx) override { exportSkin(ctx.particles); }
 
+  void saveState(StateArchive& a, const std::string& prefix) const override {
+    a.putDoubles(prefix + "skin", skin_);
+    a.putDoubles(prefix + "top", top_);
+  }
+  void loadState(const StateArchive& a, const std::string& prefix) override {
+    a.doublesInto(prefix + "skin", skin_.data(), skin_.size());
+    a.doublesInto(prefix + "top", top_.data(), top_.size());
+  }
+
   void diagnostics(const Context&, Diagnostics& d) const override {
     double e = 0.0;
     for (double s : skin_) e += s;
