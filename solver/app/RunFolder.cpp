@@ -28,6 +28,10 @@ bool indexesRunFrames(const fs::path& pvd) {
          text.find("file=\"frames/") != std::string::npos;
 }
 
+const char* const kDiagnosticsHeader =
+    "time,step,dt,mass,momentum_x,momentum_y,momentum_z,kinetic_energy,internal_energy,"
+    "total_energy,substrate_heat,max_speed,solid_fraction,mushy_fraction,liquid_fraction\n";
+
 }  // namespace
 
 std::string versionString() { return std::string(SPLAT_VERSION) + " (git " + SPLAT_GIT_REVISION + ")"; }
@@ -57,8 +61,43 @@ RunFolder::RunFolder(std::string dir, const std::string& name, bool force)
   if (ec) throw OutputError("cannot create output folder '" + dir_ + "': " + ec.message());
   diagnostics_.open(fs::path(dir_) / "diagnostics.csv");
   if (!diagnostics_) throw OutputError("cannot write " + dir_ + "/diagnostics.csv");
-  diagnostics_ << "time,step,dt,mass,momentum_x,momentum_y,momentum_z,kinetic_energy,internal_energy,"
-                  "total_energy,substrate_heat,max_speed,solid_fraction,mushy_fraction,liquid_fraction\n";
+  diagnostics_ << kDiagnosticsHeader << std::flush;
+}
+
+RunFolder RunFolder::resume(const std::string& dir, const std::string& name, long frames) {
+  RunFolder f(dir, name);
+  const fs::path d(dir);
+  const fs::path csv = d / "diagnostics.csv";
+  if (!fs::is_directory(d)) throw OutputError("'" + dir + "' is not a folder");
+  std::ifstream in(csv);
+  std::string kept = kDiagnosticsHeader, line;
+  long rows = 0;
+  std::getline(in, line);  // the header (written again: a kill may have cut it short)
+  while (rows < frames && std::getline(in, line)) {
+    kept += line + "\n";
+    ++rows;
+  }
+  in.close();
+  if (rows < frames)
+    throw OutputError(csv.string() + " has " + std::to_string(rows) + " rows, fewer than the " +
+                      std::to_string(frames) + " frames its checkpoint was written after");
+  writeFileAtomically(csv.string(), kept);
+  std::error_code ec;
+  // Frames after the checkpoint's (the run writes them again) and temporary files of a write a kill cut short.
+  for (const fs::path& folder : {d, d / "frames"})
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      const std::string file = entry.path().filename().string();
+      if (entry.path().extension() == ".tmp") fs::remove(entry.path(), ec);
+      if (folder == d / "frames" && entry.path().extension() == ".vtp" && file.rfind(name + "_", 0) == 0) {
+        const std::string digits = file.substr(name.size() + 1, file.size() - name.size() - 5);
+        if (!digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos &&
+            std::stol(digits) >= frames)
+          fs::remove(entry.path(), ec);
+      }
+    }
+  f.diagnostics_.open(csv, std::ios::app);
+  if (!f.diagnostics_) throw OutputError("cannot append to " + csv.string());
+  return f;
 }
 
 std::string RunFolder::frameFile(long index) const {
@@ -97,7 +136,14 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
   j["wall_time_s"] = info.result.wall_seconds;
   j["steps"] = info.steps;
   j["final_time"] = info.final_time;
-  j["frames"] = info.result.frames;
+  j["frames"] = std::max(info.frames, info.result.frames);
+  if (info.restarted) {
+    j["restarted_from"] = {{"time", info.restart_time},
+                           {"step", info.restart_step},
+                           {"frames", info.restart_frames},
+                           {"wall_time_before_s", info.restart_wall_seconds}};
+    j["wall_time_total_s"] = info.restart_wall_seconds + info.result.wall_seconds;
+  }
   j["particles"] = {{"fluid", info.estimate.fluid_particles}, {"wall", info.estimate.wall_particles}};
   j["sound_speed"] = info.estimate.sound_speed;
   const auto& dt = info.dt;
@@ -107,9 +153,10 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
              {"mean", dt.mean},
              {"governing", dt.governing},
              {"histogram", {{"edges", dt.histogram_edges}, {"counts", dt.histogram_counts}}}};
-  if (info.result.wall_seconds > 0 && info.steps > 0)
+  const long segment_steps = info.steps - (info.restarted ? info.restart_step : 0);
+  if (info.result.wall_seconds > 0 && segment_steps > 0)
     j["particle_steps_per_s"] =
-        static_cast<double>(info.estimate.fluid_particles + info.estimate.wall_particles) * info.steps /
+        static_cast<double>(info.estimate.fluid_particles + info.estimate.wall_particles) * segment_steps /
         info.result.wall_seconds;
   const ImpactNumbers n = impactNumbers(c);
   j["impact"] = {{"reynolds", n.reynolds},

@@ -18,6 +18,11 @@ class RunFolder {
   /// SplatSPH outputs are removed. Nothing is touched before all checks pass.
   RunFolder(std::string dir, const std::string& name, bool force);
 
+  /// Takes up the folder of a run being restarted from a checkpoint taken after `frames` frames:
+  /// removes what the checkpoint does not cover (later frames, diagnostics rows, run.json, temporary
+  /// files of an interrupted write) and appends from there. Throws OutputError when it is not such a folder.
+  static RunFolder resume(const std::string& dir, const std::string& name, long frames);
+
   const std::string& dir() const { return dir_; }
   std::string pvdPath() const { return dir_ + "/" + name_ + ".pvd"; }
   /// Frame file relative to dir(): frames/<name>_NNNNNN.vtp.
@@ -35,10 +40,16 @@ class RunFolder {
     RunEstimate estimate;
     double final_time = 0;
     long steps = 0;
+    long frames = 0;  ///< frames in the .pvd at the end (a restarted run's earlier ones included)
+    /// A restarted run: where it was taken up and the wall time before (every earlier segment).
+    bool restarted = false;
+    double restart_time = 0, restart_wall_seconds = 0;
+    long restart_step = 0, restart_frames = 0;
   };
   void writeRunJson(const Case& c, const RunInfo& info) const;
 
  private:
+  RunFolder(std::string dir, std::string name) : dir_(std::move(dir)), name_(std::move(name)) {}
   std::string dir_;
   std::string name_;
   std::ofstream diagnostics_;

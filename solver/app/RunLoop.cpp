@@ -53,10 +53,10 @@ void printProgress(std::ostream& os, bool terminal, double t, double end, double
 
 }  // namespace
 
-double etaSeconds(double wall_s, double time_fraction, double end_progress) {
+double etaSeconds(double wall_s, double time_fraction, double end_progress, double start_fraction) {
   const double p = std::max(time_fraction, end_progress);
-  if (!(p > 0)) return -1.0;
-  return wall_s * (1.0 - std::min(p, 1.0)) / p;
+  if (!(p > start_fraction)) return -1.0;
+  return wall_s * (1.0 - std::min(p, 1.0)) / (p - start_fraction);
 }
 
 RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const RunOptions& options) {
@@ -72,43 +72,49 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
   // sound speed there is no such bound.
   const double c0 = sim.soundSpeed();
   const double max_speed = c0 > 0 ? StabilityGuard::kMaxMach * c0 : std::numeric_limits<double>::infinity();
-  auto emit = [&] {
+  const bool resumed = options.resume_outputs >= 0;
+  long k = resumed ? options.resume_outputs : 0;  // scheduled outputs reached
+  auto emit = [&](const RunEnd* last) {
     const Frame f = sim.frame();
     checkFrame(f, max_speed);
     sink.write(f, sim.diagnostics());
     ++result.frames;
     last_frame_time = sim.time();
+    if (options.after_frame) options.after_frame(k, last);
+  };
+  auto finish = [&](RunEnd e, bool write) {
+    result.end = e;
+    if (write) emit(&e);
   };
 
-  long k = 0;  // outputs written
   const long start_step = sim.stepCount();
+  const double start_fraction = std::max(sim.time() / end, sim.endProgress());
+  if (resumed) last_frame_time = sim.time();
   try {
-    emit();
+    if (!resumed) emit(nullptr);
     while (true) {
       const double target = schedule.timeOf(k + 1);
       sim.setStepLimit(target);
       sim.step();
       if (OutputSchedule::reached(sim.time(), target)) {
         ++k;
-        emit();
         if (OutputSchedule::reached(sim.time(), end)) {
-          result.end = RunEnd::Completed;
+          finish(RunEnd::Completed, true);
           break;
         }
+        emit(nullptr);
       }
       if (sim.finished()) {
-        if (sim.time() > last_frame_time) emit();  // the final state, unless just written
-        result.end = RunEnd::Finished;
+        finish(RunEnd::Finished, sim.time() > last_frame_time);  // the final state, unless just written
+        if (sim.time() <= last_frame_time && options.after_frame) options.after_frame(k, &result.end);
         break;
       }
-      if (c.time.max_steps > 0 && sim.stepCount() - start_step >= c.time.max_steps) {
-        emit();
-        result.end = RunEnd::StepLimit;
+      if (c.time.max_steps > 0 && sim.stepCount() >= c.time.max_steps) {
+        finish(RunEnd::StepLimit, true);
         break;
       }
       if (options.stop && options.stop->load()) {
-        emit();
-        result.end = RunEnd::Interrupted;
+        finish(RunEnd::Interrupted, true);
         break;
       }
       if (options.progress) {
@@ -118,7 +124,7 @@ RunResult runSimulation(Simulation& sim, const Case& c, FrameSink& sink, const R
           const double wall = std::chrono::duration<double>(now - start).count();
           const double rate = (sim.stepCount() - start_step) / wall;
           const double end_progress = sim.endProgress();
-          const double eta = etaSeconds(wall, sim.time() / end, end_progress);
+          const double eta = etaSeconds(wall, sim.time() / end, end_progress, start_fraction);
           printProgress(*options.progress, options.progress_on_terminal, sim.time(), end, end_progress, rate,
                         eta, sim.stepCount());
         }

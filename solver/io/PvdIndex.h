@@ -10,6 +10,10 @@ class PvdIndex {
  public:
   /// `path` is the .pvd file; frame file names are stored relative to its folder.
   explicit PvdIndex(std::string path) : path_(std::move(path)) {}
+  /// Takes up the index of a run being restarted: keeps its first `keep` entries (a later frame the
+  /// checkpoint does not cover is written again) and rewrites it. Throws OutputError when the index
+  /// is unreadable or lists fewer frames.
+  void resume(std::size_t keep);
   /// Adds a frame and rewrites the index (temporary file + rename).
   void add(double time, const std::string& relative_file);
   const std::string& path() const { return path_; }

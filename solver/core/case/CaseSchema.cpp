@@ -351,6 +351,11 @@ Schema<Case> makeCaseSchema() {
       "most frames a run may write (time.end / time.output_interval + 1); a guard against a mistyped "
       "interval filling the disk: raise it to write more",
       1, 1e9);
+  s.integer<long>(
+      "output.checkpoint_every", [](C& c) -> long& { return c.output.checkpoint_every; },
+      "write the run's complete state (checkpoint.bin, one file overwritten in place) after every this "
+      "many frames and at the run's end, for `splatsph run --restart RUN_DIR`; 0: no checkpoints",
+      0, 1e9);
   return s;
 }
 
