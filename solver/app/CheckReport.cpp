@@ -73,6 +73,11 @@ void printCheckReport(std::ostream& os, const Case& c, const RunEstimate& e, boo
        "compression)",
        frames, c.time.output_interval, frames * e.frame_bytes / (1024.0 * 1024.0),
        e.frame_bytes / (1024.0 * 1024.0));
+  if (c.output.checkpoint_every > 0)
+    line(os, "checkpoint            checkpoint.bin, %.3g MiB, rewritten after every %ld frame(s) (--restart)",
+         e.state_bytes / (1024.0 * 1024.0), c.output.checkpoint_every);
+  else
+    line(os, "checkpoint            none (output.checkpoint_every = 0: the run cannot be restarted)");
   line(os, "memory                %.1f MiB", e.memory_bytes / (1024.0 * 1024.0));
   line(os, "output folder         %s", c.output.directory.c_str());
   const auto warnings = caseWarnings(c, e);

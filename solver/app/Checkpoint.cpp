@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Every real number (and vector) of a schema's keys (the case's include the material's), stored or restored exactly under `prefix`.
+/// Every real number (and vector) of a schema's keys (the case's include the material's), stored or restored
+/// exactly under `prefix`.
 template <class T>
 void putNumbers(StateArchive& a, const Schema<T>& schema, const T& t, const std::string& prefix) {
   for (const auto& k : schema.keys()) {
@@ -30,8 +31,9 @@ template <class T>
 void getNumbers(const StateArchive& a, const Schema<T>& schema, T& t, const std::string& prefix,
                 const std::vector<KeyOverride>& overrides, const std::string& override_prefix) {
   for (const auto& k : schema.keys()) {
-    const bool overridden = std::any_of(overrides.begin(), overrides.end(),
-                                        [&](const KeyOverride& o) { return o.path == override_prefix + k.path; });
+    const bool overridden = std::any_of(overrides.begin(), overrides.end(), [&](const KeyOverride& o) {
+      return o.path == override_prefix + k.path;
+    });
     if (overridden || !a.has(prefix + k.path)) continue;
     if (k.type == KeyType::Number) k.set(t, KeyValue(a.getDouble(prefix + k.path)));
     if (k.type == KeyType::Vec3) {
@@ -49,7 +51,8 @@ const std::vector<std::string>& restartableKeys() {
   return keys;
 }
 
-void writeCheckpoint(const std::string& path, const Simulation& sim, const Case& c, const CheckpointInfo& info) {
+void writeCheckpoint(const std::string& path, const Simulation& sim, const Case& c,
+                     const CheckpointInfo& info) {
   StateArchive a;
   sim.saveState(a);
   Case exact = c;

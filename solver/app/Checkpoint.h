@@ -29,7 +29,8 @@ inline const char* checkpointFileName() { return "checkpoint.bin"; }
 
 /// Writes the checkpoint atomically (a temporary file renamed into place): a kill at any moment
 /// leaves the previous checkpoint or this one. Throws OutputError when the disk refuses it.
-void writeCheckpoint(const std::string& path, const Simulation& sim, const Case& c, const CheckpointInfo& info);
+void writeCheckpoint(const std::string& path, const Simulation& sim, const Case& c,
+                     const CheckpointInfo& info);
 
 struct Checkpoint {
   Case c;  ///< the case exactly as it ran, with the overrides given to readCheckpoint on top

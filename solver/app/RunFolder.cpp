@@ -83,7 +83,8 @@ RunFolder RunFolder::resume(const std::string& dir, const std::string& name, lon
                       std::to_string(frames) + " frames its checkpoint was written after");
   writeFileAtomically(csv.string(), kept);
   std::error_code ec;
-  // Frames after the checkpoint's (the run writes them again) and temporary files of a write a kill cut short.
+  // Frames after the checkpoint's (the run writes them again) and temporary files of a write a kill cut
+  // short.
   for (const fs::path& folder : {d, d / "frames"})
     for (const auto& entry : fs::directory_iterator(folder, ec)) {
       const std::string file = entry.path().filename().string();

@@ -64,8 +64,9 @@ Restart takeUp(const std::string& dir, const std::vector<KeyOverride>& overrides
   }
   const double t = r.sim->time();
   if (r.info.end == "finished" || r.sim->finished())
-    throw CaseError(path, 0, "", "the run finished at t = " + numberText(t) +
-                                     " s (its physics' end: the splat is solid); there is nothing to continue");
+    throw CaseError(path, 0, "",
+                    "the run finished at t = " + numberText(t) +
+                        " s (its physics' end: the splat is solid); there is nothing to continue");
   if (t >= r.c.time.end * (1 - 1e-12))
     throw CaseError(path, 0, "time.end",
                     "the run reached time.end = " + numberText(r.c.time.end) +
@@ -127,7 +128,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     auto sim = restart ? std::move(up.sim) : makeSimulation(c);
     const RunEstimate estimate = sim->estimate();
     if (!restart)
-      for (const auto& w : caseWarnings(c, estimate)) std::cerr << "warning: " << w.key << ": " << w.text << "\n";
+      for (const auto& w : caseWarnings(c, estimate))
+        std::cerr << "warning: " << w.key << ": " << w.text << "\n";
     RunFolder folder = restart ? RunFolder::resume(c.output.directory, c.name, up.info.frames)
                                : RunFolder(c.output.directory, c.name, args->force);
     folder.writeResolvedCase(c);

@@ -25,8 +25,8 @@ void PvdIndex::resume(std::size_t keep) {
   // Before its first frame a run may have no index yet.
   std::vector<Entry> e = keep == 0 && !std::filesystem::exists(path_) ? std::vector<Entry>{} : read(path_);
   if (e.size() < keep)
-    throw OutputError(path_ + " lists " + std::to_string(e.size()) + " frames, fewer than the " + std::to_string(keep) +
-                      " its checkpoint was written after");
+    throw OutputError(path_ + " lists " + std::to_string(e.size()) + " frames, fewer than the " +
+                      std::to_string(keep) + " its checkpoint was written after");
   e.resize(keep);
   entries_ = std::move(e);
   write();

@@ -103,34 +103,43 @@ class Restart : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("splat_restart_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
+           ("splat_restart_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string command(const std::string& args, const std::string& log) const {
-    return "cd '" + dir_.string() + "' && exec '" + kExe + "' " + args + " >" + log + ".out 2>" + log + ".err";
+    return "cd '" + dir_.string() + "' && exec '" + kExe + "' " + args + " >" + log + ".out 2>" + log +
+           ".err";
   }
   /// Runs to the end; the exit code.
   int run(const std::string& args, const std::string& log) const {
     const int status = std::system(command(args, log).c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-  /// Starts `args`, SIGKILLs it after `seconds` (or lets it end first); true when it was killed.
-  bool killAfter(const std::string& args, double seconds, const std::string& log) const {
+  /// Starts `args` and SIGKILLs it `seconds` after the index at `pvd` first lists `frames` frames (frames
+  /// 0: after the start); true when it was killed (false: it ended first). Moments are set by the run's
+  /// progress, so they land where meant on a loaded machine too.
+  bool killAt(const std::string& args, std::size_t frames, double seconds, const fs::path& pvd,
+              const std::string& log) const {
     const std::string cmd = command(args, log);
     const pid_t pid = fork();
     if (pid == 0) {
       execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     int status = 0;
-    while (std::chrono::steady_clock::now() < until) {
-      if (waitpid(pid, &status, WNOHANG) == pid) return false;  // ended before the kill
+    auto ended = [&] { return waitpid(pid, &status, WNOHANG) == pid; };
+    while (frames > 0 && entriesIfAny(pvd).size() < frames) {
+      if (ended()) return false;
       usleep(500);
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+      if (ended()) return false;
+      usleep(200);
     }
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
@@ -149,11 +158,17 @@ class Restart : public ::testing::Test {
     EXPECT_EQ(parser->Parse(), 1) << when << ": " << pvd << " is not XML";
     const auto entries = splat::PvdIndex::read(pvd.string());
     for (const auto& e : entries) readFrame(dir_ / out / e.file);
-    for (const auto& entry : fs::directory_iterator(dir_ / out))
-      EXPECT_NE(entry.path().extension(), ".tmp") << when << ": a temporary file is left in the index's folder";
+  }
+  /// Temporary files of writes a kill cut short (the restart removes them).
+  long temporaryFiles(const std::string& out) const {
+    long n = 0;
+    for (const fs::path& d : {dir_ / out, dir_ / out / "frames"})
+      for (const auto& entry : fs::directory_iterator(d)) n += entry.path().extension() == ".tmp";
+    return n;
   }
 
-  /// Every frame time of `ref` is in `out` with a frame equal to 1e-12 relative; returns the largest difference.
+  /// Every frame time of `ref` is in `out` with a frame equal to 1e-12 relative; returns the largest
+  /// difference.
   double compareWithReference(const std::string& out, const std::string& ref) const {
     const auto a = splat::PvdIndex::read((dir_ / ref / "smoke-2d.pvd").string());
     const auto b = splat::PvdIndex::read((dir_ / out / "smoke-2d.pvd").string());
@@ -165,7 +180,8 @@ class Restart : public ::testing::Test {
         ADD_FAILURE() << out << " has no frame at t = " << e.time;
         return INFINITY;
       }
-      worst = std::max(worst, frameDifference(readFrame(dir_ / ref / e.file), readFrame(dir_ / out / b[j].file)));
+      worst =
+          std::max(worst, frameDifference(readFrame(dir_ / ref / e.file), readFrame(dir_ / out / b[j].file)));
     }
     EXPECT_LE(worst, 1e-12) << out;
     return worst;
@@ -186,8 +202,7 @@ TEST_F(Restart, ContinuesAnInterruptedRunExactly) {
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  for (int i = 0; i < 400 && entriesIfAny(dir_ / "cut/smoke-2d.pvd").size() < 6; ++i)
-    usleep(5000);
+  for (int i = 0; i < 400 && entriesIfAny(dir_ / "cut/smoke-2d.pvd").size() < 6; ++i) usleep(5000);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -201,7 +216,8 @@ TEST_F(Restart, ContinuesAnInterruptedRunExactly) {
   const double worst = compareWithReference("cut", "ref");
   std::printf("interrupted at t = %.4g s (frame %zu), continued: largest relative difference %.3g\n",
               cut.back().time, cut.size() - 1, worst);
-  EXPECT_EQ(slurp(dir_ / "ref/diagnostics.csv").substr(0, 200), slurp(dir_ / "cut/diagnostics.csv").substr(0, 200));
+  EXPECT_EQ(slurp(dir_ / "ref/diagnostics.csv").substr(0, 200),
+            slurp(dir_ / "cut/diagnostics.csv").substr(0, 200));
   const auto ref_json = nlohmann::json::parse(slurp(dir_ / "ref/run.json"));
   const auto json = nlohmann::json::parse(slurp(dir_ / "cut/run.json"));
   EXPECT_EQ(json["end"], "completed");
@@ -212,7 +228,8 @@ TEST_F(Restart, ContinuesAnInterruptedRunExactly) {
 
   // The completed run: nothing to continue until time.end moves.
   EXPECT_EQ(run("run --restart cut", "again"), 2);
-  EXPECT_NE(slurp(dir_ / "again.err").find("reached time.end = 2e-06 s; pass --set time.end=LATER"), std::string::npos)
+  EXPECT_NE(slurp(dir_ / "again.err").find("reached time.end = 2e-06 s; pass --set time.end=LATER"),
+            std::string::npos)
       << slurp(dir_ / "again.err");
   EXPECT_EQ(run("run --restart cut --set numerics.spacing=1e-6", "other"), 2);
   EXPECT_NE(slurp(dir_ / "other.err").find("only time.end, time.max_steps, output.max_frames may change"),
@@ -226,18 +243,24 @@ TEST_F(Restart, ContinuesAnInterruptedRunExactly) {
 
 // SIGKILL at moments spread over a whole run (and once more during the restart): each time the index
 // opens and lists only complete frames, and the folder continues to the uninterrupted run's frames.
+// A moment is "when the index first lists n frames, plus a few milliseconds" (between a frame, its
+// index, its diagnostics row and the checkpoint), or a few milliseconds after the start.
 TEST_F(Restart, SigkillAtAnyMomentLeavesAnOpenableIndexAndARestartableFolder) {
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(run(smoke("ref"), "ref"), 0) << slurp(dir_ / "ref.err");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  int killed = 0, before_first_step = 0;
-  const std::vector<double> moments{0.0005, 0.005, 0.03, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95};
+  struct Moment {
+    std::size_t frames;
+    double seconds;
+  };
+  const std::vector<Moment> moments{{0, 0.0005}, {0, 0.005}, {0, 0.05},   {1, 0.0},    {2, 0.001},
+                                    {5, 0.003},  {8, 0.0},   {11, 0.002}, {15, 0.004}, {18, 0.001}};
+  int killed = 0, before_first_step = 0, cut_writes = 0;
   for (std::size_t k = 0; k < moments.size(); ++k) {
     const std::string out = "k" + std::to_string(k);
-    const double at = moments[k] < 0.05 ? moments[k] : moments[k] * wall;
-    const bool was_killed = killAfter(smoke(out), at, out);
+    const fs::path pvd = dir_ / out / "smoke-2d.pvd";
+    const bool was_killed = killAt(smoke(out), moments[k].frames, moments[k].seconds, pvd, out);
     killed += was_killed;
-    const std::string when = "SIGKILL at " + std::to_string(at) + " s";
+    const std::string when = "SIGKILL " + std::to_string(moments[k].seconds) + " s after frame " +
+                             std::to_string(static_cast<long>(moments[k].frames) - 1);
     expectOpenableIndex(out, when);
     if (!fs::exists(dir_ / out / "checkpoint.bin")) {  // killed before the first step
       ++before_first_step;
@@ -246,13 +269,14 @@ TEST_F(Restart, SigkillAtAnyMomentLeavesAnOpenableIndexAndARestartableFolder) {
       EXPECT_TRUE(err.find("stopped before its first step") != std::string::npos ||
                   err.find("no such run folder") != std::string::npos)
           << when << ": " << err;
-      EXPECT_TRUE(!fs::exists(dir_ / out / "smoke-2d.pvd") ||
-                  splat::PvdIndex::read((dir_ / out / "smoke-2d.pvd").string()).empty());
+      EXPECT_TRUE(entriesIfAny(pvd).empty());
       continue;
     }
-    const std::size_t frames_at_kill = entriesIfAny(dir_ / out / "smoke-2d.pvd").size();
-    if (k == 5) {  // kill the restart too
-      killAfter("run --restart " + out + " -q", 0.3 * wall, out + "r1");
+    const std::size_t frames_at_kill = entriesIfAny(pvd).size();
+    const long left = temporaryFiles(out);
+    cut_writes += left > 0;
+    if (k == 6) {  // kill the restart too, three frames on
+      killAt("run --restart " + out + " -q", frames_at_kill + 3, 0.002, pvd, out + "r1");
       expectOpenableIndex(out, when + ", then during the restart");
     }
     const int code = run("run --restart " + out + " -q", out + "r");
@@ -261,11 +285,12 @@ TEST_F(Restart, SigkillAtAnyMomentLeavesAnOpenableIndexAndARestartableFolder) {
     } else {
       ASSERT_EQ(code, 0) << when << ": " << slurp(dir_ / (out + "r.err"));
     }
+    EXPECT_EQ(temporaryFiles(out), 0) << when << ": the restart left a temporary file";
     const double worst = compareWithReference(out, "ref");
-    std::printf("%-38s frames %zu -> %zu, largest relative difference %.3g\n", when.c_str(), frames_at_kill,
-                splat::PvdIndex::read((dir_ / out / "smoke-2d.pvd").string()).size(), worst);
+    std::printf("%-38s frames %zu -> %zu, largest relative difference %.3g%s\n", when.c_str(), frames_at_kill,
+                splat::PvdIndex::read(pvd.string()).size(), worst, left ? " (killed inside a write)" : "");
   }
-  EXPECT_GE(killed, 8);
-  std::printf("%d of %zu runs killed (%d before the first step); reference run %.2f s\n", killed, moments.size(),
-              before_first_step, wall);
+  EXPECT_GE(killed, 9);
+  std::printf("%d of %zu runs killed (%d before the first step, %d inside a write)\n", killed, moments.size(),
+              before_first_step, cut_writes);
 }

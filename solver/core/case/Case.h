@@ -136,9 +136,9 @@ struct PhysicsSpec {
 };
 
 struct OutputSpec {
-  std::string directory;    ///< relative to the working directory (default: out/<name>)
-  bool write_wall = true;   ///< write substrate/wall particles (Kind = 1)
-  long max_frames = 20000;  ///< refuse a case that would write more frames (a mistyped interval)
+  std::string directory;      ///< relative to the working directory (default: out/<name>)
+  bool write_wall = true;     ///< write substrate/wall particles (Kind = 1)
+  long max_frames = 20000;    ///< refuse a case that would write more frames (a mistyped interval)
   long checkpoint_every = 1;  ///< frames between checkpoints (checkpoint.bin, for --restart); 0: none
 };
 

@@ -95,7 +95,7 @@ class ParticleSet {
 
   /// Bytes held per particle by all fields (for memory estimates).
   double bytesPerParticle() const {
-    double b = 4.0 * sizeof(Vec) + 5.0 * sizeof(double) + sizeof(std::uint8_t) + sizeof(std::int64_t);
+    double b = 4.0 * sizeof(Vec) + 5.0 * sizeof(double) + 2.0 * sizeof(std::uint8_t) + sizeof(std::int64_t);
     for (const auto& f : fields.all()) b += f.components * sizeof(double);
     return b;
   }

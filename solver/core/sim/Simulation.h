@@ -21,6 +21,7 @@ struct RunEstimate {
   double stable_dt = 0.0;  ///< the adaptive dt at the initial state (what a fixed dt must not exceed)
   std::string stable_limit;
   double frame_bytes = 0.0;  ///< one frame's arrays uncompressed (the .vtp is compressed, so smaller)
+  double state_bytes = 0.0;  ///< the complete state (saveState: a checkpoint), about
   double sound_speed = 0.0;
   long steps = 0;
   double memory_bytes = 0.0;

@@ -187,6 +187,7 @@ RunEstimate SphSolver<D, K>::estimate() const {
   e.frame_bytes = static_cast<double>(f.points.size()) * sizeof(double);
   for (const auto& a : f.point_data)
     e.frame_bytes += static_cast<double>(a.values.size()) * (a.type == ArrayType::Int32 ? 4 : 8);
+  e.state_bytes = static_cast<double>(ps_.size()) * ps_.bytesPerParticle();
   e.sound_speed = eos_.soundSpeed();
   e.steps = static_cast<long>(std::ceil(case_.time.end / dt));
   if (case_.time.max_steps > 0) e.steps = std::min(e.steps, case_.time.max_steps);
