@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -250,6 +252,14 @@ TEST(StateArchiveFile, RefusesDamagedAndForeignFiles) {
   } catch (const StateError& e) {
     EXPECT_NE(std::string(e.what()).find("no 'y'"), std::string::npos);
   }
+  // The fuzzer's seed, written by a separate implementation of the format (tests/data/state/README.md).
+  std::ifstream seed(std::string(SPLAT_SOURCE_DIR) + "/tests/data/state/small.bin", std::ios::binary);
+  const StateArchive s = StateArchive::parse(
+      std::string((std::istreambuf_iterator<char>(seed)), std::istreambuf_iterator<char>()), "small.bin");
+  EXPECT_EQ(s.doubles("particles/x"), (std::vector<double>{1e-6, 2e-6, 3e-6, 4e-6}));
+  EXPECT_EQ(s.getInt("solver/steps"), 300);
+  EXPECT_EQ(s.text("solver/models"), "phase/enthalpy\n");
+  EXPECT_EQ(s.bytes("particles/frozen"), (std::vector<std::uint8_t>{0, 1}));
   EXPECT_THROW(b.getDouble("x"), StateError);  // three numbers, not one
   EXPECT_THROW(b.text("x"), StateError);       // numbers, not text
 }

@@ -171,8 +171,6 @@ StateArchive StateArchive::parse(const std::string& data, const std::string& sou
                      "; this splatsph reads version " + std::to_string(kVersion));
   if (c.read<std::uint32_t>("the byte order") != kByteOrder)
     throw StateError(source + ": written on a machine of the other byte order");
-  if (fnv1a64(data.substr(0, body)) != stored)
-    throw StateError(source + ": checksum mismatch (the file is damaged or incomplete)");
   StateArchive a;
   a.source_ = source;
   const auto n = c.read<std::uint64_t>("the entry count");
@@ -186,6 +184,9 @@ StateArchive StateArchive::parse(const std::string& data, const std::string& sou
   }
   if (c.pos != body)
     throw StateError(source + ": " + std::to_string(body - c.pos) + " stray bytes after the last entry");
+  // Last, so that a fuzzer's inputs reach the entry parser above (a damaged file fails either way).
+  if (fnv1a64(data.substr(0, body)) != stored)
+    throw StateError(source + ": checksum mismatch (the file is damaged or incomplete)");
   return a;
 }
 
