@@ -1,5 +1,8 @@
 #include "CheckReport.h"
 
+#include <omp.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -19,6 +22,17 @@ void line(std::ostream& os, const char* fmt, Args... args) {
   char b[256];
   std::snprintf(b, sizeof b, fmt, args...);
   os << b << "\n";
+}
+
+/// "42 s", "3.2 min", "5 h", "2.3 days".
+std::string durationText(double s) {
+  const auto [v, unit] = s < 120      ? std::pair<double, const char*>{s, "s"}
+                         : s < 7200   ? std::pair<double, const char*>{s / 60, "min"}
+                         : s < 172800 ? std::pair<double, const char*>{s / 3600, "h"}
+                                      : std::pair<double, const char*>{s / 86400, "days"};
+  char b[32];
+  std::snprintf(b, sizeof b, v < 10 ? "%.1f %s" : "%.0f %s", v, unit);
+  return b;
 }
 
 void printImpactGroups(std::ostream& os, const Case& c) {
@@ -42,6 +56,22 @@ void printImpactGroups(std::ostream& os, const Case& c) {
 }
 
 }  // namespace
+
+void timeSteps(Simulation& sim, RunEstimate& e, double max_seconds, int max_steps) {
+  using clock = std::chrono::steady_clock;
+  sim.step();  // untimed: first touches of memory, list growth
+  const auto start = clock::now();
+  int n = 0;
+  double wall = 0.0;
+  while (n < max_steps && wall < max_seconds && !sim.finished()) {
+    sim.step();
+    ++n;
+    wall = std::chrono::duration<double>(clock::now() - start).count();
+  }
+  e.timed_steps = n;
+  e.seconds_per_step = n > 0 ? wall / n : 0.0;
+  e.threads = omp_get_max_threads();
+}
 
 void printCheckReport(std::ostream& os, const Case& c, const RunEstimate& e, bool with_resolved_case) {
   if (with_resolved_case) os << resolvedCaseToml(c) << "\n";
@@ -78,9 +108,22 @@ void printCheckReport(std::ostream& os, const Case& c, const RunEstimate& e, boo
          e.state_bytes / (1024.0 * 1024.0), c.output.checkpoint_every);
   else
     line(os, "checkpoint            none (output.checkpoint_every = 0: the run cannot be restarted)");
+  if (e.seconds_per_step > 0) {
+    const double wall = e.seconds_per_step * static_cast<double>(e.steps);
+    line(os,
+         "wall time (estimate)  %s at the initial dt: %ld steps x %.3g ms a step (timed over %d steps, %d "
+         "threads)",
+         durationText(wall).c_str(), e.steps, 1e3 * e.seconds_per_step, e.timed_steps, e.threads);
+    if (c.physics.stop_when_solid || c.physics.freeze_quiescent)
+      os << "                      (a run that ends at solidification or freezes when quiescent takes fewer "
+            "steps)\n";
+  }
   line(os, "memory                %.1f MiB", e.memory_bytes / (1024.0 * 1024.0));
   line(os, "output folder         %s", c.output.directory.c_str());
-  const auto warnings = caseWarnings(c, e);
+  auto warnings = caseWarnings(c, e);
+  if (!e.timing_failure.empty())
+    warnings.push_back(
+        {"time", "the first steps, timed for the estimate, went unstable: " + e.timing_failure});
   os << "## Warnings: " << (warnings.empty() ? "none" : std::to_string(warnings.size())) << "\n";
   for (const auto& w : warnings) os << "warning: " << w.key << ": " << w.text << "\n";
 }

@@ -262,8 +262,13 @@ TEST_F(Cli, CheckWarnsBeforeAnythingRuns) {
   // A fixed dt 141x the CFL limit of the smoke case (0.25 h / (c0 + V) = 7.1e-10 s): warned with the limit.
   auto r = run("check --brief '" + smokeCase() + "' --set time.mode=fixed --set time.dt=1e-7");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("## Warnings: 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("## Warnings: 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("warning: time.dt: 1e-07 s is 141x the stable limit 7.1e-10 s"), std::string::npos)
+      << r.out;
+  // ... and the steps check times for the wall-time estimate show it: the run cannot go on as it is.
+  EXPECT_NE(
+      r.out.find("warning: time: the first steps, timed for the estimate, went unstable: unstable at step"),
+      std::string::npos)
       << r.out;
   r = run("check --brief '" + smokeCase() + "' --set time.mode=fixed --set time.dt=5e-10");
   EXPECT_NE(r.out.find("## Warnings: none"), std::string::npos) << r.out;
@@ -274,6 +279,13 @@ TEST_F(Cli, CheckWarnsBeforeAnythingRuns) {
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("MiB on disk"), std::string::npos) << r.out;
+  // The wall time, from a few timed steps (issue 16, item 4); --no-timing spends nothing.
+  const auto at = r.out.find("wall time (estimate)  ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_GT(std::stod(r.out.substr(at + 22)), 0.0) << r.out.substr(at);
+  EXPECT_NE(r.out.find("ms a step (timed over 20 steps"), std::string::npos) << r.out;
+  r = run("check --brief --no-timing '" + smokeCase() + "'");
+  EXPECT_EQ(r.out.find("wall time"), std::string::npos) << r.out;
   // run prints the same warnings before it starts.
   r = run("run '" + smokeCase() +
           "' -o o -q --set numerics.spacing=7.5e-6 --set time.end=1e-8 "

@@ -22,6 +22,12 @@ struct RunEstimate {
   std::string stable_limit;
   double frame_bytes = 0.0;  ///< one frame's arrays uncompressed (the .vtp is compressed, so smaller)
   double state_bytes = 0.0;  ///< the complete state (saveState: a checkpoint), about
+  /// Wall seconds a step took on this machine, measured by a driver that stepped a copy of the run
+  /// (check: timeRun in app/CheckReport.h); 0 when not measured.
+  double seconds_per_step = 0.0;
+  int timed_steps = 0;
+  int threads = 0;
+  std::string timing_failure;  ///< why the timed steps stopped early (an instability), or ""
   double sound_speed = 0.0;
   long steps = 0;
   double memory_bytes = 0.0;
