@@ -1,5 +1,7 @@
 #include "CaseWarnings.h"
 
+#include <cmath>
+
 #include "common/NumberText.h"
 
 namespace splat {
@@ -23,6 +25,13 @@ std::vector<CaseWarning> caseWarnings(const Case& c, const RunEstimate& e) {
                        ": too coarse for spread, splash and freezing "
                        "(about 20 are needed); lower numerics.spacing"});
   }
+  // Frames that fill a disk are allowed (output.max_frames refuses only a mistyped interval) but said.
+  const double frames = std::ceil(c.time.end / c.time.output_interval - 1e-9) + 1;
+  const double bytes = frames * e.frame_bytes;
+  if (bytes > kLargeOutputBytes)
+    w.push_back({"time.output_interval", numberText(frames, 6) + " frames may take " +
+                                             numberText(bytes / (1024.0 * 1024.0 * 1024.0), 3) +
+                                             " GiB (before compression): a larger interval writes fewer"});
   return w;
 }
 

@@ -18,6 +18,8 @@ struct CaseWarning {
 /// Fewer droplet spacings per diameter than this is warned about: the spread and splash metrics need
 /// about 20 (docs/physics-models.md, "Resolution"); 8 is where a droplet still has an interior.
 constexpr double kCoarseDropletSpacings = 8.0;
+/// Frames beyond this many bytes (uncompressed) in all are warned about.
+constexpr double kLargeOutputBytes = 2.0 * 1024 * 1024 * 1024;
 
 std::vector<CaseWarning> caseWarnings(const Case& c, const RunEstimate& e);
 
