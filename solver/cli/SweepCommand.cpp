@@ -245,9 +245,9 @@ void addSweepCommand(CLI::App& app, int& exit_code) {
         j.stage = Job::Running;
         j.started = std::chrono::steady_clock::now();
       }
-      std::ofstream(j.log, std::ios::app) << "$";
-      for (const auto& a : argv) std::ofstream(j.log, std::ios::app) << " " << shellQuote(a);
-      std::ofstream(j.log, std::ios::app) << "\n";
+      std::string line = "$";
+      for (const auto& a : argv) line += " " + shellQuote(a);
+      std::ofstream(j.log, std::ios::app) << line << "\n";
       j.pid = spawn(argv, j.log);
     };
 

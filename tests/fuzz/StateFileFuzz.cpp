@@ -18,23 +18,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const splat::StateArchive a = splat::StateArchive::parse(bytes, "fuzz.bin");
+    // Every entry read as each type: the right one returns it, the others refuse with a StateError.
+    auto attempt = [](auto&& read) {
+      try {
+        (void)read();
+      } catch (const splat::StateError&) {
+      }
+    };
     for (const auto& key : a.keys()) {
-      try {
-        (void)a.doubles(key);
-      } catch (const splat::StateError&) {
-      }
-      try {
-        (void)a.ints(key);
-      } catch (const splat::StateError&) {
-      }
-      try {
-        (void)a.getDouble(key);
-      } catch (const splat::StateError&) {
-      }
-      try {
-        (void)a.text(key);
-      } catch (const splat::StateError&) {
-      }
+      attempt([&] { return a.doubles(key); });
+      attempt([&] { return a.ints(key); });
+      attempt([&] { return a.getDouble(key); });
+      attempt([&] { return a.text(key); });
     }
   } catch (const splat::StateError&) {
     // refused with a message: the expected outcome for most inputs
