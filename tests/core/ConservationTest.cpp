@@ -92,6 +92,7 @@ struct CollisionCase {
   ViscosityModel viscosity;
   DensityModel density;
   const char* name;
+  ShiftingModel shifting = ShiftingModel::None;
 };
 class Collision : public ::testing::TestWithParam<CollisionCase> {};
 
@@ -107,6 +108,7 @@ TEST_P(Collision, CollidingDropsKeepLinearMomentumToRoundOff) {
   c.numerics.density_diffusion = cc.density == DensityModel::Continuity ? 0.1 : 0.0;
   c.numerics.artificial_viscosity_alpha = 0.05;
   c.numerics.artificial_stress = 0.2;
+  c.numerics.shifting = cc.shifting;  // the transport velocity's extra stress A is a pair force too
   WendlandC2<2> k(c.smoothingLength());
   SceneBuilder<2> b(dx, c.material.density, c.material.viscosity,
                     cc.density == DensityModel::Summation
@@ -129,14 +131,15 @@ TEST_P(Collision, CollidingDropsKeepLinearMomentumToRoundOff) {
   EXPECT_LT(dP, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, Collision,
-                         ::testing::Values(CollisionCase{ViscosityModel::NewtonianStress,
-                                                         DensityModel::Summation, "StressSummation"},
-                                           CollisionCase{ViscosityModel::Morris, DensityModel::Summation,
-                                                         "MorrisSummation"},
-                                           CollisionCase{ViscosityModel::NewtonianStress,
-                                                         DensityModel::Continuity, "StressContinuity"}),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Models, Collision,
+    ::testing::Values(
+        CollisionCase{ViscosityModel::NewtonianStress, DensityModel::Summation, "StressSummation"},
+        CollisionCase{ViscosityModel::Morris, DensityModel::Summation, "MorrisSummation"},
+        CollisionCase{ViscosityModel::NewtonianStress, DensityModel::Continuity, "StressContinuity"},
+        CollisionCase{ViscosityModel::Morris, DensityModel::Continuity, "MorrisContinuityTransportVelocity",
+                      ShiftingModel::TransportVelocity}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 // Fluid filling a doubly periodic box (no walls, no free surface, no viscosity, no artificial
 // viscosity) starts on its lattice with v_x = U sin(2 pi x / L): the flow piles up into compression

@@ -1,7 +1,8 @@
 // delta+-SPH shifting (physics/hydro/ParticleShifting.h) on a resting square of fluid: the free-surface
 // indicator (smallest eigenvalue of the renormalisation matrix) is 1 in the bulk, in the surface
 // region (0.4-0.75, ~0.5) on a flat edge and below 0.4 at a corner; the shift moves a displaced particle back
-// towards its lattice site; near the surface only along it.
+// towards its lattice site; near the surface only along it. The transport velocity's background-pressure
+// acceleration (physics/hydro/TransportVelocity.h) against a brute-force sum over every particle.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "PhysicsScenes.h"
 #include "kernel/WendlandC2.h"
 #include "physics/hydro/ParticleShifting.h"
+#include "physics/hydro/TransportVelocity.h"
 
 namespace splat {
 namespace {
@@ -100,6 +102,48 @@ TEST(ParticleShifting, DisplacedParticleIsShiftedBackAndTheLatticeIsNot) {
       EXPECT_LT(std::hypot(d0[2 * i], d0[2 * i + 1]), 1e-9 * std::abs(dir[2 * moved]));
     }
   }
+}
+
+TEST(TransportVelocity, BackgroundPressurePushesADisplacedParticleBackAsTheBruteForceSum) {
+  Case c = shiftingCase();
+  c.numerics.shifting = ShiftingModel::TransportVelocity;
+  const WendlandC2<2> k(c.smoothingLength());
+  const Solver sim(c, square(c, k, 0.2));
+  const auto& ps = sim.particles();
+  const auto& g = ps.fields.values(ps.fields.find("TransportAcceleration"));
+  const double pb = c.material.density * c.numerics.sound_speed * c.numerics.sound_speed;  // the default
+  std::size_t moved = ps.fluidCount();
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+    if (std::abs(ps.x[i][0] / kDx - std::round(ps.x[i][0] / kDx - 0.5) - 0.5) > 0.1) moved = i;
+  ASSERT_LT(moved, ps.fluidCount());
+  // g_i = -(p_b / m_i) sum_j (V_i^2 + V_j^2) grad_i W_ij over every other particle (no neighbour list).
+  VecD<2> brute = VecD<2>::Zero();
+  const double vi = ps.m[moved] / ps.rho[moved];
+  for (std::size_t j = 0; j < ps.size(); ++j) {
+    if (j == moved) continue;
+    const VecD<2> d = ps.x[moved] - ps.x[j];
+    const double vj = ps.m[j] / ps.rho[j];
+    brute += (vi * vi + vj * vj) * k.gradFactor(d.norm()) * d;
+  }
+  brute *= -pb / ps.m[moved];
+  // The particle sits in the bulk (lambda >= 0.75, no surface particle near): the full correction.
+  EXPECT_GT(ps.fields.values(ps.fields.find("SurfaceIndicator"))[moved], kBulk);
+  EXPECT_LT(brute[0], 0.0);  // back towards its lattice site (it was moved along +x)
+  EXPECT_NEAR(g[2 * moved], brute[0], 1e-9 * std::abs(brute[0]));
+  EXPECT_NEAR(g[2 * moved + 1], brute[1], 1e-9 * std::abs(brute[0]));
+  // On a flat edge of the resting square only the tangential part is kept: no pull out of the liquid.
+  const Solver rest(c, square(c, k, 0.0));
+  const auto& pr = rest.particles();
+  const auto& g0 = pr.fields.values(pr.fields.find("TransportAcceleration"));
+  int edge = 0;
+  for (std::size_t i = 0; i < pr.fluidCount(); ++i) {
+    const double x = pr.x[i][0] / kDx, z = pr.x[i][1] / kDx;
+    if (z > kSide - 1 && x > 4 && x < kSide - 4) {  // the top row, away from the corners
+      ++edge;
+      EXPECT_LT(std::abs(g0[2 * i + 1]), 1e-9 * std::abs(brute[0])) << "top-row particle at x = " << x;
+    }
+  }
+  EXPECT_GT(edge, 4);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ enum class KernelType { CubicSpline, WendlandC2, WendlandC4 };
 enum class DensityModel { Summation, Continuity };
 enum class ViscosityModel { NewtonianStress, Morris, None };
 enum class PressureTerm { Symmetric, TensileControl, Riemann };
-enum class ShiftingModel { None, DeltaPlus };
+enum class ShiftingModel { None, DeltaPlus, TransportVelocity };
 enum class ContactFreezing { Particle, Skin };
 enum class SolidPressure { Own, Extrapolated };
 enum class WallCondition { NoSlip, FreeSlip };
@@ -90,6 +90,7 @@ struct NumericsSpec {
   ShiftingModel shifting = ShiftingModel::None;  ///< particle shifting (physics/hydro/ParticleShifting.h)
   double shifting_coefficient = 1.0;             ///< multiplies the delta+-SPH shift (Sun et al. 2017: 1)
   double shifting_limit = 0.1;                   ///< largest shift per step, in dx
+  double transport_pressure = 0.0;               ///< p_b of the transport velocity (Pa; 0: rho0 c0^2)
   int reorder_interval = 50;                     ///< steps between spatial re-sorts of particles
   int cells_per_support =
       1;  ///< neighbour-search cells per kernel support (speed only: results do not depend on it)

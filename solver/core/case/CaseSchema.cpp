@@ -194,9 +194,12 @@ Schema<Case> makeCaseSchema() {
       "fluid-wall pairs of the pressure term carry negative pressure (tension, down to "
       "numerics.cavitation_pressure), as a wall wetted by a liquid does; false: a wall only pushes");
   s.enumeration<ShiftingModel>(
-      "numerics.shifting", [](C& c) -> ShiftingModel& { return c.numerics.shifting; }, {"none", "delta_plus"},
-      "particle shifting: none, or delta+-SPH (Sun et al. 2017: a Fickian shift made tangential near the "
-      "free surface, detected from the renormalisation matrix)");
+      "numerics.shifting", [](C& c) -> ShiftingModel& { return c.numerics.shifting; },
+      {"none", "delta_plus", "transport_velocity"},
+      "particle shifting: none; delta+-SPH (Sun et al. 2017: a Fickian shift made tangential near the "
+      "free surface, detected from the renormalisation matrix); or the transport-velocity formulation "
+      "(Adami, Hu & Adams 2013: a background pressure moves the particles and its momentum enters as an "
+      "extra stress; the same free-surface treatment)");
   s.number(
       "numerics.shifting_coefficient", [](C& c) -> double& { return c.numerics.shifting_coefficient; }, "",
       "multiplies the delta+-SPH shift -(2h)^2 (|v|max dt/h) sum_j [1 + R (W_ij/W(dx))^4] grad W_ij V_j "
@@ -205,6 +208,11 @@ Schema<Case> makeCaseSchema() {
   s.number(
       "numerics.shifting_limit", [](C& c) -> double& { return c.numerics.shifting_limit; }, "",
       "largest shift per step, in units of dx", 0, 1);
+  s.number(
+      "numerics.transport_pressure", [](C& c) -> double& { return c.numerics.transport_pressure; }, "Pa",
+      "background pressure p_b of numerics.shifting = \"transport_velocity\" (0: rho0 c0^2, Adami et al. "
+      "2013)",
+      0, kInf);
   s.integer<int>(
       "numerics.reorder_interval", [](C& c) -> int& { return c.numerics.reorder_interval; },
       "steps between spatial re-sorts (0: never)", 0, 1e9);

@@ -89,10 +89,10 @@ void validateCase(const Case& c, const KeyLocator& where) {
              "; raise time.output_interval (or output.max_frames to write them all)");
   if (c.numerics.density_diffusion > 0 && c.numerics.density == DensityModel::Summation)
     fail("numerics.density_diffusion", "delta-SPH diffusion needs numerics.density = \"continuity\"");
-  if (c.numerics.pressure_term == PressureTerm::TensileControl &&
-      c.numerics.shifting != ShiftingModel::DeltaPlus)
+  if (c.numerics.pressure_term == PressureTerm::TensileControl && c.numerics.shifting == ShiftingModel::None)
     fail("numerics.pressure_term",
-         "\"tensile_control\" needs numerics.shifting = \"delta_plus\" (its free-surface indicator)");
+         "\"tensile_control\" needs numerics.shifting = \"delta_plus\" or \"transport_velocity\" (their "
+         "free-surface indicator)");
   if (c.physics.contact_freezing == ContactFreezing::Skin) {
     if (c.physics.phase != PhaseModelType::Enthalpy || c.physics.heat != HeatModel::Conduction)
       fail("physics.contact_freezing",

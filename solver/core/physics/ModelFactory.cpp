@@ -6,6 +6,7 @@
 #include "kernel/WendlandC4.h"
 #include "physics/heat/EnergyEquation.h"
 #include "physics/hydro/ParticleShifting.h"
+#include "physics/hydro/TransportVelocity.h"
 #include "physics/phase/EnthalpyPhase.h"
 #include "physics/phase/FrozenSkin.h"
 #include "physics/surface/ContinuumSurfaceForce.h"
@@ -23,6 +24,8 @@ std::vector<std::unique_ptr<PhysicsModel<D, K>>> makeModels(const Case& c) {
   // after every force), the frozen skin (after the energy kick).
   if (c.numerics.shifting == ShiftingModel::DeltaPlus)
     models.push_back(std::make_unique<ParticleShifting<D, K>>(c));
+  if (c.numerics.shifting == ShiftingModel::TransportVelocity)
+    models.push_back(std::make_unique<TransportVelocity<D, K>>(c));
   if (c.physics.phase == PhaseModelType::Enthalpy) models.push_back(std::make_unique<EnthalpyPhase<D, K>>(c));
   if (c.physics.surface_tension == SurfaceTensionModel::PairwiseCosine)
     models.push_back(std::make_unique<PairwiseCosine<D, K>>(c));

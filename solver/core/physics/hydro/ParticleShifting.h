@@ -5,54 +5,37 @@
 // tensile pairing), made tangential near the free surface so that the surface does not inflate.
 //   dr_i = -C (2h)^2 (|v|max dt / h) sum_j [1 + R (W_ij/W(dx))^n] grad_i W_ij V_j,  R = 0.2, n = 4,
 // C = numerics.shifting_coefficient (1: the paper's CFL Ma), |dr_i| <= numerics.shifting_limit dx.
-// The free surface: lambda_i, the smallest eigenvalue of B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij
-// (1 in the bulk, ~0.5 at a flat surface, less at corners and for isolated particles; wall particles
-// count as neighbours, so the substrate is no surface):
-//   lambda_i < 0.4 (a surface particle), lambda_i < 0.75, or a surface particle within the support
-//   (the surface region of Sun et al. 2017): the shift projected on the surface, (I - n n) dr_i;
-//   otherwise (the bulk): the full shift.
+// The free surface (FreeSurfaceRegion.h): in the surface region of Sun et al. 2017 (lambda_i < 0.75, or a
+// surface particle, lambda_j < 0.4, within the support) the shift is projected on the surface, (I - n n)
+// dr_i; in the bulk the full shift.
 // A truncated support reads as a concentration deficit, so a full shift there pushes particles out
 // and inflates the liquid (TrixiParticles PR #1195); the region of one support keeps the surface.
 // A flat surface row reads lambda ~ 0.5 (tangential by lambda < 0.75; ParticleShiftingTest.cpp);
 // counting it as a surface particle (threshold 0.55, so the whole support below a flat surface
 // shifts tangentially) measured worse on the VOF impacts (docs/physics-models.md, "Coherent film").
-// n_i is the normalised -sum_j grad_i W_ij V_j (outward). The shift is quasi-Lagrangian: density and
+// The shift is quasi-Lagrangian: density and
 // velocity are carried unchanged (the paper's choice; no ALE correction terms).
 // Stages: beforeForces (fresh neighbour lists at x_{n+1}) computes lambda, n and the shift direction;
 // the next step's afterDrift applies it after the drift, as the drift's own correction (the order of
 // DualSPHysics: the shift of step n comes from the force loop of step n). The indicator is the field
 // "SurfaceIndicator" (exported: the free surface in ParaView; the tensile control reads it).
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "physics/PairLoop.h"
 #include "physics/PhysicsModel.h"
+#include "physics/hydro/FreeSurfaceRegion.h"
 
 namespace splat {
-
-/// Smallest eigenvalue of a symmetric 2x2 or 3x3 matrix (the symmetric part of B).
-template <int D>
-double smallestEigenvalue(const MatD<D>& b) {
-  const MatD<D> s = 0.5 * (b + b.transpose());
-  if constexpr (D == 2) {
-    const double m = 0.5 * (s(0, 0) + s(1, 1));
-    const double q = 0.5 * (s(0, 0) - s(1, 1));
-    return m - std::sqrt(q * q + s(0, 1) * s(0, 1));
-  } else {
-    Eigen::SelfAdjointEigenSolver<MatD<D>> es(s, Eigen::EigenvaluesOnly);
-    return es.eigenvalues()[0];
-  }
-}
 
 template <int D, class K>
 class ParticleShifting final : public PhysicsModel<D, K> {
  public:
   using Vec = VecD<D>;
   using Context = ModelContext<D, K>;
-  static constexpr double kSurface = 0.4;  ///< lambda below: a free-surface particle
-  static constexpr double kBulk = 0.75;    ///< lambda from: the bulk (full shift)
+  static constexpr double kSurface = kFreeSurfaceLambda;  ///< lambda below: a free-surface particle
+  static constexpr double kBulk = kBulkLambda;            ///< lambda from: the bulk (full shift)
 
   explicit ParticleShifting(const Case& c)
       : coefficient_(c.numerics.shifting_coefficient),
@@ -78,41 +61,12 @@ class ParticleShifting final : public PhysicsModel<D, K> {
     auto& dir = ps.fields.values(direction_);
     auto& nrm = ps.fields.values(normal_);
     const double inv_wdx = 1.0 / w_dx_;
-    // Pass 1: lambda, the outward normal and the raw shift direction.
-    loop.forEachFluid([&](std::size_t i) {
-      MatD<D> b = MatD<D>::Zero();
-      Vec grad = Vec::Zero(), shift = Vec::Zero();
-      loop.forEachNeighbour(i, [&](const Pair<D>& p) {
-        const double vj = ps.m[p.j] / ps.rho[p.j];
-        const Vec g = (kernel.gradFactor(p.r) * vj) * p.d;  // grad_i W_ij V_j
-        b -= p.d * g.transpose();                           // (x_j - x_i) (x) grad_i W_ij V_j
-        grad += g;
-        const double w = kernel.W(p.r) * inv_wdx, w2 = w * w;
-        shift += (1.0 + 0.2 * w2 * w2) * g;
-      });
-      lambda[i] = smallestEigenvalue<D>(b);
-      const Vec n = grad.squaredNorm() > 0.0 ? Vec(-grad.normalized()) : Vec::Zero();
-      for (int a = 0; a < D; ++a) {
-        dir[D * i + a] = shift[a];
-        nrm[D * i + a] = n[a];
-      }
-    });
-    // Pass 2: in the surface region only the tangential part.
-    loop.forEachFluid([&](std::size_t i) {
-      bool near = lambda[i] < kBulk;
-      if (!near)
-        loop.forEachNeighbourIndex(i, [&](std::uint32_t j) {
-          if (!loop.isWall(j) && lambda[j] < kSurface) near = true;
-        });
-      if (!near) return;
-      Vec shift, n;
-      for (int a = 0; a < D; ++a) {
-        shift[a] = dir[D * i + a];
-        n[a] = nrm[D * i + a];
-      }
-      shift -= n * n.dot(shift);
-      for (int a = 0; a < D; ++a) dir[D * i + a] = shift[a];
-    });
+    // The raw shift direction: sum_j [1 + R (W_ij/W(dx))^4] grad_i W_ij V_j (its scale in afterDrift).
+    surfaceAwareDirection<D>(ps, loop, kernel, lambda, nrm, dir,
+                             [&](std::size_t, const Pair<D>& p, const Vec& gv) {
+                               const double w = kernel.W(p.r) * inv_wdx, w2 = w * w;
+                               return Vec((1.0 + 0.2 * w2 * w2) * gv);
+                             });
   }
 
   void afterDrift(Context& ctx) override {
