@@ -54,7 +54,9 @@ def parse_args(argv):
                    help="comma-separated: oblique, side, top, section (default: oblique in 3D, side in 2D)")
     p.add_argument("--color", choices=("phase", "temperature"), default="phase")
     p.add_argument("--every", type=int, default=1, metavar="N", help="render every N-th frame (default 1)")
-    p.add_argument("--size", type=parse_size, default=(1280, 720), metavar="WxH", help="pixels (default 1280x720)")
+    p.add_argument("--size", type=parse_size, default=None, metavar="WxH",
+                   help="pixels (default 1280x720 in 3D; in 2D 1920 wide and as tall as the run's extent needs, "
+                        "360..1080)")
     p.add_argument("--montage-times", default="auto", metavar="T1,T2,...",
                    help="times in µs for the montage (nearest frames), 'auto' (6 where the kinetic energy and the "
                         "solid fraction change, from diagnostics.csv; evenly in time without it) or 'none'")
@@ -231,7 +233,10 @@ def main(argv):
         manifest["views"][view] = scene.view_info(view)
         if montage_indices:
             path = os.path.join(args.output, "montage_%s%s.png" % (view, tag))
-            write_montage([os.path.join(args.output, view + tag, "frame_%06d.png" % i) for i in montage_indices], path)
+            w, h = args.size
+            # Wide 2D strips stack in one column; others tile three across, like the study's figures.
+            write_montage([os.path.join(args.output, view + tag, "frame_%06d.png" % i) for i in montage_indices], path,
+                          columns=1 if w >= 3 * h else 3)
             manifest["montages"][view] = {"file": path, "indices": montage_indices,
                                           "times": [times[i] for i in montage_indices]}
         if args.movie and len(indices) > 1:

@@ -4,7 +4,7 @@ import sys
 
 from paraview import simple as pv
 
-from splat_camera import Framing, ScaleBar
+from splat_camera import BOTTOM_BAND, PAD, TOP_BAND, Framing, ScaleBar
 from splat_errors import EXIT_PLUGIN, RenderError
 
 SUBSTRATE_COLOR = [0.55, 0.55, 0.55]
@@ -95,6 +95,8 @@ class Scene:
         if not self.views:
             raise RenderError("no view left to render for a 2D run; use --views side or section")
         self.bounds = self._run_bounds()
+        if args.size is None:
+            args.size = self._default_size()
         self.lut = self._lookup_table()
         self.time_text = pv.Text(Text="")
         self.render_views = {}
@@ -106,15 +108,34 @@ class Scene:
         n = len(self.times)
         return sorted({0, n // 4, n // 2, (3 * n) // 4, n - 1})
 
+    def _default_size(self):
+        """1280x720 in 3D; in 2D 1920 wide and as tall as the run's x-z extent needs (360..1080)."""
+        if self.dimension != 2:
+            return (1280, 720)
+        b = self.bounds
+        dx, dz = b[1] - b[0], b[5] - b[4]
+        pad = 2.0 * PAD * max(dx, dz)  # as Framing pads
+        free = 1.0 - TOP_BAND - BOTTOM_BAND
+        return (1920, int(min(1080, max(360, round(1920 * (dz + pad) / free / max(dx + pad, 1e-30))))))
+
     def _run_bounds(self):
-        """Union of the droplet bounds over a few frames, plus the top substrate layers."""
+        """Union of the droplet bounds over a few frames, plus the top substrate layers.
+
+        Particles the ejecta rule froze (Ejected = 1) do not set the frame where others remain: frozen
+        where they left the ejecta box, they would outline the whole box and shrink the splat to a speck.
+        """
         b = [float("inf"), float("-inf")] * 3
         self.temperature_range = [float("inf"), float("-inf")]
+        kept = _threshold(self.droplet, "Ejected", -0.5, 0.5) if "Ejected" in self.reader.PointData.keys() else None
         for i in self._sampled_indices():
             self.droplet.UpdatePipeline(self.times[i])
             info = self.droplet.GetDataInformation()
             if info.GetNumberOfPoints() == 0:
                 continue
+            if kept is not None:
+                kept.UpdatePipeline(self.times[i])
+                if kept.GetDataInformation().GetNumberOfPoints() > 0:
+                    info = kept.GetDataInformation()
             fb = info.GetBounds()
             for k in range(3):
                 b[2 * k] = min(b[2 * k], fb[2 * k])

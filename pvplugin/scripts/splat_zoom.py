@@ -1,8 +1,8 @@
 """A zoomed side view of a 2D run at chosen times: fluid particles coloured by phase over the substrate.
 
-The renderer (splat_render.py) frames the whole domain; a long substrate makes a splat a few pixels
-high. This draws a window of it with matplotlib, for figures (docs/images/ysz-2d-45deg-coherent.png):
-  pvpython pvplugin/scripts/splat_zoom.py RUN.pvd OUT.png --times 0,1,2,5,10,37 --x=-150,650 --z=-5,60
+The renderer (splat_render.py) frames every droplet particle in equal aspect; a 2D splat is then a few pixels
+high. This draws a window of it with matplotlib, for figures (docs/images/ysz-2d-45deg-splat.png):
+  pvpython pvplugin/scripts/splat_zoom.py RUN.pvd OUT.png --times 0,1,2,5,10,94 --x=-150,700 --z=-5,60
 """
 import argparse
 import os

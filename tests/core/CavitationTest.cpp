@@ -4,7 +4,7 @@
 // such pairs grow until the 45 deg impact blew up at 0.6 us). (2) A pair flying apart loses m W(r0)
 // of its continuity density (nothing refills it once the pair has left the support): without the
 // floor it ends at p ~ -0.3 B; with it the density stops at the floor. (3) The study's 45 deg
-// reference impact (cases/ysz-2d-45deg.toml with continuity + delta-SPH 0.1 + the limit) at
+// reference impact (cases/ysz-2d-45deg-study-numerics.toml with continuity + delta-SPH 0.1 + the limit) at
 // dx = 3 um stays a coherent liquid for 3 us: median rho/rho0 > 0.98 and ~no mass above 3 D (with
 // summation + the free-surface clamp the drop expands like a gas: median 0.57 at 3 us).
 #include <gtest/gtest.h>
@@ -148,9 +148,9 @@ ImpactResult coarseImpact(const std::string& file, const std::vector<KeyOverride
 TEST(Cavitation, CoarseReferenceImpactStaysALiquid) {
   // Continuity, delta-SPH 0.1, p_cav = 2e7 Pa (rho >= 0.9946 rho0 at c0 = 800 m/s), hydrodynamics only.
   const ImpactResult r =
-      coarseImpact("ysz-2d-45deg.toml", {parseOverride("numerics.density=continuity"),
-                                         parseOverride("numerics.density_diffusion=0.1"),
-                                         parseOverride("numerics.cavitation_pressure=2e7")});
+      coarseImpact("ysz-2d-45deg-study-numerics.toml", {parseOverride("numerics.density=continuity"),
+                                                        parseOverride("numerics.density_diffusion=0.1"),
+                                                        parseOverride("numerics.cavitation_pressure=2e7")});
   std::printf(
       "45 deg impact, dx 3 um, continuity + delta 0.1 + p_cav 2e7 Pa, 3 us: %s after %ld steps, "
       "median rho/rho0 %.4f, mass above 3 D %.4f, max z %.1f um\n",

@@ -286,9 +286,9 @@ TEST_F(Cli, CheckWarnsBeforeAnythingRuns) {
   EXPECT_NE(r.out.find("ms a step (timed over 20 steps"), std::string::npos) << r.out;
   r = run("check --brief --no-timing '" + smokeCase() + "'");
   EXPECT_EQ(r.out.find("wall time"), std::string::npos) << r.out;
-  // Frames that would fill a disk: 18001 frames of the reference case's 0.2 MiB.
+  // Frames that would fill a disk: 18001 frames of the study-numerics case's 0.2 MiB.
   r = run("check --brief --no-timing '" + kSource +
-          "/cases/ysz-2d-45deg.toml' --set time.end=9e-4 --set time.output_interval=5e-8");
+          "/cases/ysz-2d-45deg-study-numerics.toml' --set time.end=9e-4 --set time.output_interval=5e-8");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("warning: time.output_interval: 18001 frames may take 3.5 GiB"), std::string::npos)
       << r.out;

@@ -11,7 +11,11 @@
 #include <cstdio>
 
 #include "case/CaseReader.h"
+#include "kernel/WendlandC2.h"
+#include "scene/SceneBuilder.h"
+#include "scene/SubstrateSlab.h"
 #include "sim/Simulation.h"
+#include "sim/SphSolver.h"
 
 namespace splat {
 namespace {
@@ -58,6 +62,71 @@ TEST(EjectaRule, FrozenEjectaDoNotActOnTheFlow) {
   // The rule's purpose: the run ends once the droplet has left the box, instead of at time.end.
   EXPECT_TRUE(with.finished);
   EXPECT_LT(with.end, 2e-6);
+}
+
+/// A puddle at rest on the substrate and a small drop in flight above it at `drop_speed` along x; the
+/// reference case's material and numerics at dx = 2.5 um on a 150 um substrate, its droplet speed (80 m/s)
+/// setting the quiescent speed (1.6 m/s).
+struct PuddleAndDrop {
+  bool frozen = false;   ///< the quiescent freeze has happened
+  int drop_ejected = 0;  ///< drop particles marked Ejected
+  int puddle_ejected = 0;
+  int drop_particles = 0;
+};
+
+constexpr std::int64_t kPuddleParticles = 72;  // 24 x 3 at dx = 2.5 um
+
+PuddleAndDrop puddleAndDrop(double drop_speed, double drop_bottom) {
+  const std::string root = SPLAT_SOURCE_DIR;
+  const Case c = readCase(root + "/cases/ysz-2d-45deg.toml", {numberOverride("numerics.spacing", 2.5e-6),
+                                                              numberOverride("substrate.length", 150e-6)});
+  const double dx = c.numerics.spacing;
+  const WendlandC2<2> k(c.smoothingLength());
+  SceneBuilder<2> b(dx, c.material.density, c.material.viscosity, {}, k.support());
+  b.addFluidBox(VecD<2>(-30e-6, 0.0), VecD<2>(30e-6, 7.5e-6), VecD<2>::Zero(), 3000.0);  // 72 particles
+  b.addDroplet(VecD<2>(-40e-6, 0.0), drop_bottom, 10e-6, Lattice::Square, VecD<2>(drop_speed, 0.0), 3000.0);
+  const SubstrateSlab<2> slab = substrateSlab<2>(c, k.support());
+  b.addSubstrate(VecD<2>(-0.5 * c.substrate.length, 0.0), VecD<2>(0.5 * c.substrate.length, 0.0), slab.layers,
+                 c.substrate.temperature);
+  Scene<2> scene = b.build();
+  scene.slab = slab;
+  SphSolver<2, WendlandC2<2>> sim(c, std::move(scene));
+  const auto& ps = sim.particles();
+  sim.setStepLimit(6e-6);  // the drop needs ~14 us to leave the 150 um box at 8 m/s
+  while (sim.time() < 6e-6 * (1 - 1e-12) && !sim.finished()) sim.step();
+  PuddleAndDrop r;
+  const auto& ej = ps.fields.values(ps.fields.find("Ejected"));
+  r.frozen = true;
+  double zmax_puddle = 0.0;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    r.frozen = r.frozen && ps.frozen[i];
+    const bool drop = ps.id[i] >= kPuddleParticles;  // the builder numbers the puddle first
+    if (!drop) zmax_puddle = std::max(zmax_puddle, ps.x[i][1]);
+    r.drop_particles += drop;
+    (drop ? r.drop_ejected : r.puddle_ejected) += ej[i] != 0.0;
+  }
+  std::printf(
+      "drop at %.0f m/s from z = %.1f um: frozen %d at %.2f us, drop %d particles, %d ejected; puddle %d "
+      "ejected, top %.1f um\n",
+      drop_speed, 1e6 * drop_bottom, r.frozen, 1e6 * sim.time(), r.drop_particles, r.drop_ejected,
+      r.puddle_ejected, 1e6 * zmax_puddle);
+  return r;
+}
+
+TEST(EjectaRule, ADropInFlightDoesNotHoldTheQuiescentFreezeOpen) {
+  // The drop alone keeps the rms speed of the unfrozen particles at ~3 m/s, above the quiescent 1.6 m/s;
+  // it has no chain of neighbours to the substrate, so it does not count: the puddle freezes after its
+  // 2 us of quiescence, and the drop is marked Ejected at the freeze (it could never cool or stop).
+  const PuddleAndDrop flying = puddleAndDrop(8.0, 25e-6);
+  EXPECT_TRUE(flying.frozen);
+  EXPECT_GT(flying.drop_particles, 5);
+  EXPECT_EQ(flying.drop_ejected, flying.drop_particles);
+  EXPECT_EQ(flying.puddle_ejected, 0);
+  // The same drop resting in the puddle's reach is part of the deposit: it holds the freeze open while it
+  // moves.
+  const PuddleAndDrop touching = puddleAndDrop(8.0, 7.5e-6);
+  EXPECT_FALSE(touching.frozen);
+  EXPECT_EQ(touching.puddle_ejected + touching.drop_ejected, 0);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace splat {
 namespace {
 
 TEST(EnergyBudget, ImpactConservesKineticInternalAndSubstrateHeat) {
-  Case c = readCase(std::string(SPLAT_SOURCE_DIR) + "/cases/ysz-2d-45deg.toml");
+  Case c = readCase(std::string(SPLAT_SOURCE_DIR) + "/cases/ysz-2d-45deg-study-numerics.toml");
   c.numerics.spacing = 3e-6;
   c.physics.surface_tension = SurfaceTensionModel::None;  // its surface energy is not in the budget
   c.physics.freeze_quiescent = false;

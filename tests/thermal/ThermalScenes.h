@@ -39,7 +39,7 @@ inline Case heatOnlyCase(double dx) {
 /// The surface-tension drop tests' case: the YSZ reference case with `model`, Wendland C2 at
 /// h = 1.5 dx (the pairwise forces cannot be calibrated with the study's kernel), no calibration file.
 inline Case surfaceDropCase(SurfaceTensionModel model, int dimension, double dx) {
-  Case c = readCase(std::string(SPLAT_SOURCE_DIR) + "/cases/ysz-2d-45deg.toml");
+  Case c = readCase(std::string(SPLAT_SOURCE_DIR) + "/cases/ysz-2d-45deg-study-numerics.toml");
   c.dimension = dimension;
   c.physics.surface_tension = model;
   c.physics.calibration_file.clear();

@@ -10,7 +10,8 @@
 //  - not solving what has stopped moving (physics.freeze_quiescent): once the rms speed of the
 //    unfrozen droplet particles (rms) stays below quiescent_speed_ratio x droplet.speed for
 //    quiescent_duration, every droplet particle is frozen for the rest of the run and the stepper
-//    steps at the thermal limit alone (hydrodynamicsStopped); likewise once all are solid;
+//    steps at the thermal limit alone (hydrodynamicsStopped); likewise once all are solid; drops in
+//    flight (no chain of neighbours to the substrate) do not count in the rms;
 //  - a particle that freezes turns its kinetic energy into internal energy (u += |v|^2/2), so the
 //    energy budget stays closed;
 //  - ejecta (physics.freeze_ejecta): a droplet particle that leaves the box over the substrate
@@ -71,9 +72,9 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     if (f_.phase < 0 || f_.f < 0)
       throw CaseError(ctx.cs.source_file, 0, "physics.phase",
                       "phase change needs a heat model for the particle energy; set physics.heat");
-    apply(ctx);
+    apply(ctx, false);
   }
-  void beforeForces(Context& ctx) override { apply(ctx); }
+  void beforeForces(Context& ctx) override { apply(ctx, true); }
 
   /// The solid share of the particles finished() waits for (not ejected).
   double endProgress(const Context& ctx) const override {
@@ -108,7 +109,8 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
   }
 
  private:
-  void apply(Context& ctx) {
+  /// `neighbours`: the neighbour lists are built (not yet in initialise).
+  void apply(Context& ctx, bool neighbours) {
     auto& ps = ctx.particles;
     const auto& ph = ps.fields.values(f_.phase);
     const auto& fl = ps.fields.values(f_.f);
@@ -116,7 +118,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     auto& ej = ps.fields.values(ejected_);
     const long nf = static_cast<long>(ps.fluidCount());
     const bool ramp = ramp_ > 1.0;
-    if (quiescent_on_ && frozen_at_ < 0) {
+    if (quiescent_on_ && frozen_at_ < 0 && neighbours) {  // its tests walk the neighbour lists
       watchQuiescence(ctx);
       if (frozen_at_ >= 0 && eject_) markDetached(ctx);
     }
@@ -147,11 +149,10 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     return x[D - 1] > top_;
   }
 
-  /// When the splat is frozen for good: droplet particles with no chain of neighbours (kernel
-  /// support) to the substrate can never conduct their heat away; they count as ejecta.
-  void markDetached(Context& ctx) {
-    auto& ps = ctx.particles;
-    auto& ej = ps.fields.values(ejected_);
+  /// Droplet particles (not ejected) with a chain of neighbours (kernel support) to the substrate.
+  std::vector<std::uint8_t> connectedToSubstrate(const Context& ctx) const {
+    const auto& ps = ctx.particles;
+    const auto& ej = ps.fields.values(ejected_);
     const std::size_t nf = ps.fluidCount();
     const PairLoop<D> loop(ps, ctx.search);
     std::vector<std::uint8_t> reached(nf, 0);
@@ -172,21 +173,40 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
           queue.push_back(j);
         }
       });
-    for (std::size_t i = 0; i < nf; ++i)
+    return reached;
+  }
+
+  /// When the splat is frozen for good: droplet particles with no chain of neighbours to the
+  /// substrate can never conduct their heat away; they count as ejecta.
+  void markDetached(Context& ctx) {
+    auto& ej = ctx.particles.fields.values(ejected_);
+    const auto reached = connectedToSubstrate(ctx);
+    for (std::size_t i = 0; i < reached.size(); ++i)
       if (!reached[i]) ej[i] = 1.0;
   }
 
   /// Starts the quiescence clock when the unfrozen droplet particles are slow (their rms speed:
-  /// a few slow strays must not hold the splat open); freezes on expiry.
+  /// a few slow strays must not hold the splat open); freezes on expiry. Drops still in flight
+  /// inside the ejecta box (no chain of neighbours to the substrate) do not hold it open either:
+  /// without an ambient gas they neither cool nor stop, and a slow one would keep the splat's
+  /// whole flow running until it lands or leaves the box (the 2D reference case: 17 drops at up
+  /// to 6.5 m/s held it from 70 us on). They are looked for only once the rms is within 10x the
+  /// quiescent speed (one neighbour pass a step, late in the run).
   void watchQuiescence(const Context& ctx) {
     const auto& ps = ctx.particles;
-    double mv2 = 0.0, m = 0.0;
-    for (std::size_t i = 0; i < ps.fluidCount(); ++i)
-      if (!ps.frozen[i]) {
-        mv2 += ps.m[i] * ps.v[i].squaredNorm();
-        m += ps.m[i];
-      }
-    if (m > 0 && mv2 >= m * quiet_speed_ * quiet_speed_) {
+    auto rms2 = [&](const std::uint8_t* only) {
+      double mv2 = 0.0, m = 0.0;
+      for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+        if (!ps.frozen[i] && (!only || only[i])) {
+          mv2 += ps.m[i] * ps.v[i].squaredNorm();
+          m += ps.m[i];
+        }
+      return m > 0 ? mv2 / m : 0.0;
+    };
+    const double q2 = quiet_speed_ * quiet_speed_;
+    double r2 = rms2(nullptr);
+    if (r2 >= q2 && r2 < 100.0 * q2 && eject_) r2 = rms2(connectedToSubstrate(ctx).data());
+    if (r2 >= q2) {
       quiet_from_ = -1.0;
       return;
     }
