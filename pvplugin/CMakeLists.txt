@@ -32,6 +32,7 @@ set(splat_share_files
   scripts/splat_montage.py
   scripts/splat_errors.py
   scripts/splat_zoom.py
+  scripts/splat_plots.py
   presets/SplatSPH_Phase.json
   presets/SplatSPH_Temperature.json
   examples/extract_metrics.py

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build Release, run the default case (the study's 2D YSZ
-# droplet at 45 degrees), extract its metrics, render its images, and print where everything is.
+# droplet at 45 degrees), extract its metrics and their plots, render its images and movie, and print
+# where everything is.
 # Usage: bash scripts/quickstart.sh [CASE.toml] ; re-running replaces that case's previous output.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +18,7 @@ splatsph="$build/bin/splatsph"
 out=$("$splatsph" run "$case_file" --force --print-output-dir)
 name=$(basename "$(ls "$out"/*.pvd)" .pvd)
 pvd="$out/$name.pvd"
-"$splatsph" metrics "$pvd" -o "$out/metrics.csv" --json "$out/summary.json"
+"$splatsph" metrics "$pvd" -o "$out/metrics.csv" --json "$out/summary.json" --plot "$out/plots"
 render_rc=0
 "$splatsph" render "$pvd" -o "$out/images" || render_rc=$?
 if [ "$render_rc" -ne 0 ]; then
@@ -27,6 +28,7 @@ echo
 echo "SplatSPH quick start done:"
 echo "  frames (open in ParaView): $pvd"
 [ -f "$out/metrics.csv" ] && echo "  metrics:                   $out/metrics.csv, $out/summary.json"
-[ -d "$out/images" ] && echo "  images:                    $out/images/"
+[ -d "$out/plots" ] && echo "  plots:                     $out/plots/ (flattening, mass, phases, front, speed, energy)"
+[ -d "$out/images" ] && echo "  images:                    $out/images/ (a montage and a movie: $out/images/*.mp4)"
 echo "  run record:                $out/run.json, $out/diagnostics.csv"
 exit "$render_rc"

@@ -9,7 +9,8 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth qttools5-dev qtxmlpatterns5-dev-tools
-  python3-matplotlib python3-scipy  # splat_zoom.py figures; the VOF reference's scripts (tests/data/reference/vof)
+  python3-matplotlib python3-scipy  # metrics --plot, compare, splat_zoom.py; the VOF reference's scripts
+  ffmpeg  # splatsph render's movie (MP4)
   clang libomp-dev libclang-rt-14-dev  # .ci/run's libFuzzer build of the case parser (tests/fuzz)
 )
 

@@ -242,7 +242,8 @@ def main(argv):
         if args.movie and len(indices) > 1:
             movie = write_movie(os.path.join(args.output, view + tag), os.path.join(args.output, view + tag + ".mp4"))
             if movie is None:
-                print("splat-render: note: ffmpeg not found, no movie written", file=sys.stderr)
+                print("splat-render: note: ffmpeg not found, no movie written (apt-get install ffmpeg; "
+                      "bash scripts/setup.sh installs it)", file=sys.stderr)
             else:
                 manifest["movies"][view] = movie
     with open(os.path.join(args.output, "render.json"), "w") as f:

@@ -12,4 +12,14 @@ n=$(ls "$out/good/top-phase" | wc -l)
 rc=$?
 [ "$rc" -eq 2 ] || { echo "FAIL bad --views: exit $rc, expected 2"; exit 1; }
 grep -q "unknown view 'nowhere'" "$out/bad.err" || { echo "FAIL message does not name the view"; cat "$out/bad.err"; exit 1; }
-echo "ok   splatsph render: $n frames, bad view exit 2"
+# The movie by default (scripts/setup.sh installs ffmpeg): an MP4 beside the PNGs, which stay.
+"$splatsph" render "$run" -o "$out/movie" --views top --size 200x160 || { echo "FAIL render (movie) exit $?"; exit 1; }
+if command -v ffmpeg >/dev/null; then
+  [ -s "$out/movie/top-phase.mp4" ] || { echo "FAIL no movie $out/movie/top-phase.mp4"; exit 1; }
+  head -c 12 "$out/movie/top-phase.mp4" | grep -q ftyp || { echo "FAIL top-phase.mp4 is not an MP4"; exit 1; }
+  [ "$(ls "$out/movie/top-phase" | wc -l)" -eq "$n" ] || { echo "FAIL the PNGs are not kept beside the movie"; exit 1; }
+  movie="a movie"
+else
+  movie="no ffmpeg, no movie"
+fi
+echo "ok   splatsph render: $n frames, $movie, bad view exit 2"

@@ -17,12 +17,11 @@ const std::vector<std::string>& commandLine();
 void addRunCommand(CLI::App& app, int& exit_code);
 void addCheckCommand(CLI::App& app, int& exit_code);
 void addCaseFormatCommand(CLI::App& app, int& exit_code);
-void addMetricsCommand(CLI::App& app, int& exit_code);  // MetricsCommand.cpp (filters)
-void addRenderCommand(CLI::App& app, int& exit_code);   // RenderCommand.cpp (pvbatch launcher)
-void addBenchCommand(CLI::App& app, int& exit_code);    // BenchCommand.cpp (core benchmark)
-void addCalibrateCommand(CLI::App& app, int& exit_code);
-void addSweepCommand(
-    CLI::App& app,
-    int& exit_code);  // SweepCommand.cpp (a grid of runs)  // CalibrateCommand.cpp (surface tension)
+void addMetricsCommand(CLI::App& app, int& exit_code);    // MetricsCommand.cpp (filters)
+void addRenderCommand(CLI::App& app, int& exit_code);     // RenderCommand.cpp (pvbatch launcher)
+void addBenchCommand(CLI::App& app, int& exit_code);      // BenchCommand.cpp (core benchmark)
+void addCalibrateCommand(CLI::App& app, int& exit_code);  // CalibrateCommand.cpp (surface tension)
+void addSweepCommand(CLI::App& app, int& exit_code);      // SweepCommand.cpp (a grid of runs)
+void addCompareCommand(CLI::App& app, int& exit_code);    // CompareCommand.cpp (runs' plots overlaid)
 
 }  // namespace splat::cli

@@ -10,10 +10,12 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -395,3 +397,127 @@ INSTANTIATE_TEST_SUITE_P(
     Signals, CliSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP), [](const auto& info) {
       return std::string(info.param == SIGINT ? "SIGINT" : info.param == SIGTERM ? "SIGTERM" : "SIGHUP");
     });
+
+namespace {
+
+/// The columns of a CSV file by name (empty cells: NaN).
+std::map<std::string, std::vector<double>> readCsv(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string v;
+    for (const std::string& n : names) {
+      std::getline(ls, v, ',');
+      cols[n].push_back(v.empty() ? std::nan("") : std::stod(v));
+    }
+  }
+  return cols;
+}
+
+/// The series `quantity` of `run` in plots.json's plot `plot`.
+const nlohmann::json* series(const nlohmann::json& plots, const std::string& plot, const std::string& run,
+                             const std::string& quantity) {
+  for (const auto& s : plots["series"][plot])
+    if (s["run"] == run && s["quantity"] == quantity) return &s;
+  return nullptr;
+}
+
+/// Every value of a plotted series equals scale x the table's column (NaN drawn as a gap, null).
+void expectSeriesEquals(const nlohmann::json& plots, const std::string& plot, const std::string& run,
+                        const std::string& quantity, const std::vector<double>& column, double scale = 1.0,
+                        double offset = 0.0) {
+  const nlohmann::json* s = series(plots, plot, run, quantity);
+  ASSERT_NE(s, nullptr) << plot << " has no series " << quantity << " of " << run;
+  ASSERT_EQ((*s)["values"].size(), column.size()) << plot << "/" << quantity;
+  for (std::size_t k = 0; k < column.size(); ++k) {
+    const auto& v = (*s)["values"][k];
+    if (std::isnan(column[k])) {
+      EXPECT_TRUE(v.is_null()) << plot << "/" << quantity << " row " << k;
+    } else {
+      ASSERT_TRUE(v.is_number()) << plot << "/" << quantity << " row " << k;
+      EXPECT_NEAR(v.get<double>(), scale * (column[k] - offset), 1e-9 * std::abs(scale * column[k]) + 1e-300)
+          << plot << "/" << quantity << " row " << k;
+    }
+  }
+}
+
+bool isPng(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  return in && std::string(magic + 1, 3) == "PNG" && fs::file_size(p) > 10000;
+}
+
+}  // namespace
+
+TEST_F(Cli, MetricsPlotsDrawTheTables) {
+  ASSERT_EQ(run("run '" + smokeCase() + "' -o r -q").code, 0);
+  const auto r = run("metrics r/smoke-2d.pvd --plot");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("plots: 6 files in r/plots"), std::string::npos) << r.out;
+  for (const char* f : {"flattening", "mass", "phases", "front", "speed", "energy"})
+    EXPECT_TRUE(isPng(dir_ / "r" / "plots" / (std::string(f) + ".png"))) << f;
+  const nlohmann::json plots = nlohmann::json::parse(slurp(dir_ / "r/plots/plots.json"));
+  const auto m = readCsv(dir_ / "r/metrics.csv");
+  const auto d = readCsv(dir_ / "r/diagnostics.csv");
+  expectSeriesEquals(plots, "flattening", "r", "FlatteningRatio", m.at("FlatteningRatio"));
+  expectSeriesEquals(plots, "mass", "r", "EjectedMassFraction", m.at("EjectedMassFraction"));
+  expectSeriesEquals(plots, "mass", "r", "DepositedMassFraction", m.at("EjectedMassFraction"), -1.0, 1.0);
+  for (const char* q : {"SolidMassFraction", "MushyMassFraction", "LiquidMassFraction"})
+    expectSeriesEquals(plots, "phases", "r", q, m.at(q));
+  expectSeriesEquals(plots, "front", "r", "FrontHeightMean", m.at("FrontHeightMean"), 1e6);
+  expectSeriesEquals(plots, "speed", "r", "max_speed", d.at("max_speed"));
+  expectSeriesEquals(plots, "energy", "r", "total_energy", d.at("total_energy"), 1.0,
+                     d.at("total_energy")[0]);
+  // The Neumann front of YSZ at 3000 K on a 500 K wall: lambda 0.78 (docs/validation.md), s = 2 lambda
+  // sqrt(alpha_s t).
+  const nlohmann::json inputs = nlohmann::json::parse(slurp(dir_ / "r/plots/plot_inputs.json"));
+  const double lambda = inputs["runs"][0]["neumann"]["lambda"],
+               alpha = inputs["runs"][0]["neumann"]["alpha_s"];
+  EXPECT_NEAR(lambda, 0.78, 0.03);
+  EXPECT_NEAR(alpha, 2.0 / (5890.0 * 580.0), 1e-12);
+  const nlohmann::json* s = series(plots, "front", "r", "NeumannFront");
+  ASSERT_NE(s, nullptr);
+  const double t = (*s)["time"].back(), front = (*s)["values"].back();
+  EXPECT_NEAR(front, 1e6 * 2 * lambda * std::sqrt(alpha * t), 1e-9);
+  // A 2D run: no correlation line, and the plot says why.
+  EXPECT_TRUE(inputs["runs"][0]["correlation"].is_null());
+  EXPECT_NE(plots["notes"]["flattening"].dump().find("2D: no correlation applies"), std::string::npos);
+}
+
+TEST_F(Cli, CompareOverlaysTheRunsPlots) {
+  ASSERT_EQ(run("run '" + smokeCase() + "' -o a -q --set time.end=0.5e-6").code, 0);
+  ASSERT_EQ(run("run '" + smokeCase() + "' -o b -q --set time.end=0.5e-6 --set droplet.impact_angle=0").code,
+            0);
+  auto r = run("compare a/smoke-2d.pvd b/smoke-2d.pvd -o cmp --labels 45deg,normal");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json plots = nlohmann::json::parse(slurp(dir_ / "cmp/plots.json"));
+  for (const char* label : {"45deg", "normal"}) {
+    const auto m = readCsv(dir_ / "cmp" / label / "metrics.csv");
+    expectSeriesEquals(plots, "flattening", label, "FlatteningRatio", m.at("FlatteningRatio"));
+    expectSeriesEquals(plots, "phases", label, "LiquidMassFraction", m.at("LiquidMassFraction"));
+  }
+  EXPECT_TRUE(isPng(dir_ / "cmp/flattening.png"));
+  // The runs differ, so the overlay is of two different curves.
+  EXPECT_NE(series(plots, "flattening", "45deg", "FlatteningRatio")->at("values"),
+            series(plots, "flattening", "normal", "FlatteningRatio")->at("values"));
+  // Bad input is named.
+  r = run("compare a/smoke-2d.pvd b/smoke-2d.pvd -o cmp2 --labels one");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--labels gives 1 labels for 2 runs"), std::string::npos) << r.err;
+  r = run("compare a/smoke-2d.pvd a/diagnostics.csv -o cmp3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is not a run index (.pvd)"), std::string::npos) << r.err;
+  // Two runs in folders of the same name get distinct labels.
+  fs::create_directories(dir_ / "x");
+  fs::copy(dir_ / "b", dir_ / "x" / "a", fs::copy_options::recursive);
+  r = run("compare a/smoke-2d.pvd x/a/smoke-2d.pvd -o cmp4");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "cmp4/a-2/metrics.csv"));
+}

@@ -9,6 +9,7 @@
 #include "case/CaseReader.h"
 #include "kernel/CubicSpline.h"
 #include "kernel/KernelConstants.h"
+#include "physics/phase/NeumannFront.h"
 #include "physics/surface/CalibrationFile.h"
 #include "scene/SceneBuilder.h"
 #include "sim/SphSolver.h"
@@ -89,27 +90,7 @@ struct TwoSlabs {
   }
 };
 
-/// Neumann's two-phase Stefan problem (docs/validation.md): lambda from
-/// Ste_s e^-l^2/erf l - (Ste_l/r) e^-l^2 r^2/erfc(l r) = l sqrt(pi), r = sqrt(a_s/a_l); s = 2 l sqrt(a_s t).
-struct Neumann {
-  Material m;
-  double T_wall, T_liquid;
-  double lambda() const {
-    const double Ss = m.specific_heat_solid * (m.melting_temperature - T_wall) / m.latent_heat;
-    const double Sl = m.specific_heat_liquid * (T_liquid - m.melting_temperature) / m.latent_heat;
-    const double r = std::sqrt(m.diffusivitySolid() / m.diffusivityLiquid());
-    auto g = [&](double l) {
-      return Ss * std::exp(-l * l) / std::erf(l) - Sl / r * std::exp(-l * l * r * r) / std::erfc(l * r) -
-             l * std::sqrt(kPi);
-    };
-    double lo = 1e-6, hi = 5.0;
-    for (int k = 0; k < 200; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (g(mid) > 0 ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-  }
-  double front(double t) const { return 2 * lambda() * std::sqrt(m.diffusivitySolid() * t); }
-};
+/// Neumann's two-phase Stefan problem (docs/validation.md): the core's NeumannFront.
+using Neumann = NeumannFront;
 
 }  // namespace splat::thermal

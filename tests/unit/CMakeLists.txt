@@ -3,6 +3,7 @@ add_executable(splat_unit_tests
   ImpactNumbersTest.cpp
   RunLoopTest.cpp
   SweepPlanTest.cpp
+  RunPlotsTest.cpp
 )
 target_link_libraries(splat_unit_tests PRIVATE splat_app splat_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(splat_unit_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")
