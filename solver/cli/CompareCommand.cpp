@@ -46,10 +46,11 @@ void addCompareCommand(CLI::App& app, int& exit_code) {
         return;
       }
       PlotRun r = plotRunOf(pvd, "");
+      const std::string base = r.label;  // the run folder's name
       if (!args->labels.empty()) r.label = args->labels[k];
       for (int n = 2; used.count(r.label); ++n) {  // two runs in folders of the same name
         std::ostringstream s;
-        s << plotRunOf(pvd, "").label << "-" << n;
+        s << base << "-" << n;
         r.label = s.str();
       }
       used.insert(r.label);

@@ -15,6 +15,7 @@
 #include "case/Case.h"
 #include "physics/PairLoop.h"
 #include "physics/TaitEos.h"
+#include "physics/hydro/FreeSurfaceRegion.h"
 #include "physics/hydro/MomentumTerm.h"
 
 namespace splat {
@@ -22,7 +23,7 @@ namespace splat {
 template <int D, class K>
 class SymmetricPressure : public MomentumTerm<D> {
  public:
-  static constexpr double kBulk = 0.75;  ///< SurfaceIndicator from which a particle is in the bulk
+  static constexpr double kBulk = kBulkLambda;  ///< SurfaceIndicator from which a particle is in the bulk
 
   void configure(const Case& c, const TaitEos&, const K&) {
     this->on = c.numerics.pressure_term == PressureTerm::Symmetric ||
