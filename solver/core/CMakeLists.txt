@@ -6,6 +6,7 @@ add_library(splat_core
   case/CaseReader.cpp
   case/CaseValidation.cpp
   case/ImpactNumbers.cpp
+  case/ModelPreset.cpp
   scene/SceneBuilder.cpp
   physics/ModelFactory.cpp
   physics/surface/CalibrationFile.cpp

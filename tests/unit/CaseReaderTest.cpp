@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -185,4 +186,60 @@ TEST(CaseSchema, EnumNamesAreTheCaseFileNames) {
   EXPECT_EQ(enumName("numerics.density", static_cast<int>(DensityModel::Continuity)), "continuity");
   EXPECT_THROW(enumName("numerics.spacing", 0), std::logic_error);
   EXPECT_THROW(enumName("numerics.kernel", 3), std::logic_error);
+}
+
+// model = "as_published" fills in the study's numerics (case/ModelPreset.h); the case's own keys and
+// --set still win, key by key.
+TEST(CaseReader, AsPublishedModelSetsTheStudyNumericsTheCaseLeavesOut) {
+  const Case plain = readCaseString("name = \"t\"\n", "t.toml");
+  ASSERT_EQ(plain.time.max_dt, 0.0);  // otherwise the test proves nothing
+  ASSERT_EQ(plain.numerics.sound_speed, 0.0);
+  const Case c = readCaseString("name = \"t\"\nmodel = \"as_published\"\n", "t.toml");
+  EXPECT_EQ(c.model, CaseModel::AsPublished);
+  EXPECT_EQ(c.numerics.kernel, KernelType::CubicSpline);
+  EXPECT_DOUBLE_EQ(c.numerics.smoothing_ratio, 1.0);
+  EXPECT_EQ(c.numerics.density, DensityModel::Summation);
+  EXPECT_EQ(c.numerics.viscosity, ViscosityModel::NewtonianStress);
+  EXPECT_EQ(c.numerics.shifting, ShiftingModel::None);
+  EXPECT_EQ(c.time.mode, TimeStepMode::Adaptive);
+  EXPECT_DOUBLE_EQ(c.time.max_dt, 1e-9);
+  EXPECT_DOUBLE_EQ(c.numerics.sound_speed, 250.0);
+  EXPECT_EQ(c.physics.heat, HeatModel::Conduction);
+  EXPECT_EQ(c.physics.surface_tension, SurfaceTensionModel::None);
+
+  const Case own = readCaseString(
+      "name = \"t\"\nmodel = \"as_published\"\n[numerics]\nsmoothing_ratio = 1.3\n[time]\nmode = "
+      "\"fixed\"\ndt = 1e-9\n",
+      "t.toml", {{"physics.heat", "artificial_heat"}});
+  EXPECT_DOUBLE_EQ(own.numerics.smoothing_ratio, 1.3);
+  EXPECT_EQ(own.time.mode, TimeStepMode::Fixed);
+  EXPECT_EQ(own.physics.heat, HeatModel::ArtificialHeat);
+  EXPECT_EQ(own.numerics.kernel, KernelType::CubicSpline);  // the rest of the preset stays
+
+  const Case by_set = readCaseString("name = \"t\"\n", "t.toml", {{"model", "as_published"}});
+  EXPECT_EQ(by_set.numerics.density, DensityModel::Summation);
+}
+
+TEST(CaseReader, UnknownModelNamesTheAllowedPresets) {
+  const std::string e = errorOf("name = \"x\"\nmodel = \"published\"\n");
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"as_published\""), std::string::npos) << e;
+  EXPECT_NE(e.find("\"custom\""), std::string::npos) << e;
+}
+
+// Every case users copy from cases/ (the study's set under cases/study/ included) reads as it stands.
+TEST(CaseReader, EveryShippedCaseReads) {
+  namespace fs = std::filesystem;
+  int read = 0;
+  for (const auto& e : fs::recursive_directory_iterator(kSource + "/cases")) {
+    const fs::path p = e.path();
+    const std::string parent = p.parent_path().filename().string();
+    if (p.extension() != ".toml" || parent == "materials" || parent == "calibration") continue;
+    EXPECT_NO_THROW(readCase(p.string())) << p;
+    ++read;
+  }
+  EXPECT_GE(read, 9);  // the 2D/3D reference cases, validation, smoke and the study's
+  const Case c = readCase(kSource + "/cases/study/ysz-2d-as-published.toml");
+  EXPECT_EQ(c.model, CaseModel::AsPublished);
+  EXPECT_EQ(c.numerics.density, DensityModel::Summation);
 }

@@ -25,6 +25,7 @@ enum class PhaseModelType { None, Enthalpy };
 enum class SubstrateThermal { Isothermal, Conducting };
 enum class SurfaceTensionModel { None, LennardJones, PairwiseCosine, Csf };
 enum class LjEpsilonSource { Calibrated, Direct };
+enum class CaseModel { Custom, AsPublished };  ///< case/ModelPreset.h
 
 using Vec3 = std::array<double, 3>;
 
@@ -146,7 +147,8 @@ struct OutputSpec {
 struct Case {
   int format_version = 1;
   std::string name = "case";
-  std::string source_file;  ///< where it was read from (for messages), not a key
+  std::string source_file;              ///< where it was read from (for messages), not a key
+  CaseModel model = CaseModel::Custom;  ///< the preset its unset keys came from (case/ModelPreset.h)
   int dimension = 2;
   Material material;
   std::string material_file;  ///< the material file it came from, if any

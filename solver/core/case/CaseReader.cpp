@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "case/CaseValidation.h"
+#include "case/ModelPreset.h"
 #include "case/Schema.h"
 #include "common/Error.h"
 
@@ -275,6 +276,13 @@ Case readFromTable(toml::table root, const std::string& file, const std::string&
     overridden.insert(o.path);
   }
   applyOverrides(root, overrides);
+  // A model preset fills in only the keys the file and --set leave out (case/ModelPreset.h).
+  if (const toml::node* m = root.get("model"); m && m->is_string()) {
+    std::vector<KeyOverride> unset;
+    for (auto& k : modelPresetKeys(m->as_string()->get()))
+      if (!root.at_path(k.path).node()) unset.push_back(std::move(k));
+    applyOverrides(root, unset);
+  }
 
   Case c;
   c.source_file = file;

@@ -1,6 +1,7 @@
 // Every key of the case file, in one place. Adding a model option means adding its key here.
 #include <stdexcept>
 
+#include "case/ModelPreset.h"
 #include "case/Schema.h"
 
 namespace splat {
@@ -50,6 +51,11 @@ Schema<Case> makeCaseSchema() {
       "name", [](C& c) -> std::string& { return c.name; },
       "run name: the .pvd's file name and the default output folder out/<name>; letters, digits, '.', "
       "'_', '-', '+', at most 100 characters, not starting with '.'");
+  s.enumeration<CaseModel>(
+      "model", [](C& c) -> CaseModel& { return c.model; }, modelPresetNames(),
+      "a preset of keys the case leaves unset: \"as_published\" is the seed study's numerical model "
+      "(summation density, cubic spline at h = dx, the Eq. 3 stress, dt <= 1 ns; "
+      "docs/physics-models.md, \"The study's model as published\"); \"custom\": none");
   s.integer<int>(
       "dimension", [](C& c) -> int& { return c.dimension; }, "2 (x-z plane) or 3", 2, 3);
 
