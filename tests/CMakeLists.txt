@@ -22,3 +22,11 @@ if(SPLAT_CLANG_FORMAT AND SPLAT_GIT AND EXISTS "${SPLAT_SOURCE_DIR}/.git")
            WORKING_DIRECTORY "${SPLAT_SOURCE_DIR}")
   set_tests_properties(Format.SourcesFollowClangFormat PROPERTIES LABELS unit)
 endif()
+
+# scripts/reproduction_report.py (docs/reproduction.md) on hand-made sweeps; needs the system python with
+# matplotlib (scripts/setup.sh installs python3-matplotlib).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME Reproduction.ReportTablesComeFromTheRuns
+           COMMAND /usr/bin/python3 "${SPLAT_SOURCE_DIR}/tests/scripts/test_reproduction_report.py")
+  set_tests_properties(Reproduction.ReportTablesComeFromTheRuns PROPERTIES LABELS unit TIMEOUT 120)
+endif()
