@@ -50,15 +50,17 @@ sweep() {
 }
 
 # The splats in the style of the study's Figs. 2-8: each run at 1 and 10 us and at its end.
+render_run() {  # RUN_DIR DEST [render options]
+  local run="$1" dest="$2" pvd
+  shift 2
+  pvd=$(ls "$run"/*.pvd 2>/dev/null | head -1)
+  [ -n "$pvd" ] && [ ! -f "$dest/render.json" ] || return 0
+  "$BIN" render "$pvd" -o "$dest" --every 1000000 --no-movie "$@" >/dev/null
+}
 render() {
   local name="$1" run
   for run in "$OUT/$name"/*/; do
-    local pvd
-    pvd=$(ls "$run"*.pvd 2>/dev/null | head -1)
-    [ -n "$pvd" ] || continue
-    local dest="$OUT/images/$name/$(basename "$run")"
-    [ -f "$dest/render.json" ] && continue
-    "$BIN" render "$pvd" -o "$dest" --every 1000000 --montage-times 1,10,1e9 --no-movie --size 1280x360 >/dev/null
+    render_run "$run" "$OUT/images/$name/$(basename "$run")" --montage-times 1,10,1e9 --size 1280x360
   done
 }
 
@@ -77,6 +79,12 @@ if [ "$RUN" = 1 ]; then
   fi
   render physical-2d
   render as-published-2d
+  # Fig. 5: the temperature at 45 deg; Fig. 6: the 3D splat
+  render_run "$OUT/physical-2d/impact_angle=45" "$OUT/images/physical-2d-temperature" --color temperature \
+    --montage-times 1,10,1e9 --size 1280x360
+  if [ "$THREE_D" = 1 ]; then
+    render_run "$OUT/physical-3d/impact_angle=45" "$OUT/images/physical-3d" --montage-times 1,3,1e9 --size 960x540
+  fi
 fi
 
 /usr/bin/python3 scripts/reproduction_report.py "$OUT" docs

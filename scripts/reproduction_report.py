@@ -557,6 +557,18 @@ def main(argv):
             w("![%s %d deg](images/reproduction/%s)" % (label, a, dst))
             w("")
 
+    for sub, what, pattern in (("physical-2d-temperature", "physical, 45 deg, temperature (the study's Fig. 5)",
+                                "montage_side-temperature.png"),
+                               ("physical-3d", "physical, 3D, 45 deg (the study's Fig. 6)", "montage_oblique-phase.png")):
+        src = os.path.join(out, "images", sub, pattern)
+        if os.path.exists(src):
+            dst = sub + ".png"
+            shutil.copyfile(src, os.path.join(img, dst))
+            w("**%s**" % what)
+            w("")
+            w("![%s](images/reproduction/%s)" % (what, dst))
+            w("")
+
     # wall time
     w("## Wall time of every run")
     w("")
