@@ -281,6 +281,17 @@ TEST_F(Cli, CheckWarnsBeforeAnythingRuns) {
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("MiB on disk"), std::string::npos) << r.out;
+  // The reference case's tension limit (2e7 Pa, for c0 = 800 m/s) at 10 m/s (c0 = 100 m/s, whose largest
+  // tension is 5890 * 100^2 / 7 = 8.41e6 Pa) limits nothing; at 80 m/s it is not warned about.
+  const std::string ref = kSource + "/cases/ysz-2d-45deg.toml";
+  auto slow = run("check --brief --no-timing '" + ref + "' --set droplet.speed=10");
+  EXPECT_NE(
+      slow.out.find("warning: numerics.cavitation_pressure: 2e+07 Pa is beyond the largest tension of the "
+                    "Tait EOS at c0 = 100 m/s (rho0 c0^2/gamma = 8.41e+06 Pa)"),
+      std::string::npos)
+      << slow.out;
+  slow = run("check --brief --no-timing '" + ref + "'");
+  EXPECT_EQ(slow.out.find("cavitation_pressure"), std::string::npos) << slow.out;
   // The wall time, from a few timed steps (issue 16, item 4); --no-timing spends nothing.
   const auto at = r.out.find("wall time (estimate)  ");
   ASSERT_NE(at, std::string::npos) << r.out;

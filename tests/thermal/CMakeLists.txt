@@ -11,6 +11,7 @@ splat_gtest(splat_thermal_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLIC
   ContactFreezingTest.cpp
   EnergyBudgetTest.cpp
   EjectaRuleTest.cpp
+  QuiescentFreezeTest.cpp
 )
 
 # The extreme-scene matrix (issue 14, item 10): runs through the run loop of splat_app.
