@@ -49,18 +49,19 @@ sweep() {
   "$BIN" sweep "$@" -o "$OUT/$name" -j "$J" -t 1
 }
 
-# The splats in the style of the study's Figs. 2-8: each run at 1 and 10 us and at its end.
-render_run() {  # RUN_DIR DEST [render options]
-  local run="$1" dest="$2" pvd
-  shift 2
-  pvd=$(ls "$run"/*.pvd 2>/dev/null | head -1)
-  [ -n "$pvd" ] && [ ! -f "$dest/render.json" ] || return 0
-  "$BIN" render "$pvd" -o "$dest" --every 1000000 --no-movie "$@" >/dev/null
-}
-render() {
+# The splats in the style of the study's Figs. 2-8: each 2D run at 1 and 10 us and at its end, zoomed on
+# the substrate (pvplugin/scripts/splat_zoom.py; the renderer frames the whole 2.4 mm box, where a splat
+# is a line), and the 3D run with the renderer.
+end_us() { /usr/bin/python3 -c "import json,sys; print('%.3f' % (json.load(open(sys.argv[1]))['final_time'] * 1e6 - 1e-3))" "$1/run.json"; }
+zoom() {  # SWEEP: one PNG per run in $OUT/images/SWEEP/
   local name="$1" run
+  mkdir -p "$OUT/images/$name"
   for run in "$OUT/$name"/*/; do
-    render_run "$run" "$OUT/images/$name/$(basename "$run")" --montage-times 1,10,1e9 --size 1280x360
+    local png="$OUT/images/$name/$(basename "$run").png" pvd
+    pvd=$(ls "$run"*.pvd 2>/dev/null | head -1)
+    [ -n "$pvd" ] && [ -f "$run/run.json" ] && [ ! -f "$png" ] || continue
+    pvpython pvplugin/scripts/splat_zoom.py "$pvd" "$png" --times "1,10,$(end_us "$run")" --x=-450,900 --z=-5,70 \
+      >/dev/null
   done
 }
 
@@ -77,13 +78,12 @@ if [ "$RUN" = 1 ]; then
     "$BIN" sweep cases/ysz-3d-45deg.toml --grid droplet.impact_angle=45 --set time.end=6e-6 \
       -o "$OUT/physical-3d" -j 1 -t 2
   fi
-  render physical-2d
-  render as-published-2d
-  # Fig. 5: the temperature at 45 deg; Fig. 6: the 3D splat
-  render_run "$OUT/physical-2d/impact_angle=45" "$OUT/images/physical-2d-temperature" --color temperature \
-    --montage-times 1,10,1e9 --size 1280x360
-  if [ "$THREE_D" = 1 ]; then
-    render_run "$OUT/physical-3d/impact_angle=45" "$OUT/images/physical-3d" --montage-times 1,3,1e9 --size 960x540
+  zoom physical-2d
+  zoom as-published-2d
+  if [ "$THREE_D" = 1 ] && [ ! -f "$OUT/images/physical-3d/render.json" ]; then  # Fig. 6
+    run3="$OUT/physical-3d/impact_angle=45"
+    "$BIN" render "$run3"/*.pvd -o "$OUT/images/physical-3d" --every 1000000 --no-movie --size 960x540 \
+      --montage-times "1,3,$(end_us "$run3")" >/dev/null
   fi
 fi
 

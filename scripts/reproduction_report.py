@@ -540,14 +540,15 @@ def main(argv):
     w("")
 
     # images
-    w("## The splats (in the style of the study's Figs. 2-5)")
+    w("## The splats (in the style of the study's Figs. 2-4 and 6)")
     w("")
-    w("Each image: the run at 1 us, 10 us and its last frame (phase: liquid, mushy, solid; "
-      "`splatsph render RUN.pvd --montage-times 1,10,1e9`).")
+    w("Each image: the run at 1 us, 10 us and its last frame, zoomed on the substrate from -450 to 900 um and "
+      "up to 70 um (phase: solid dark, mushy grey, liquid red; pvplugin/scripts/splat_zoom.py; the vertical "
+      "scale is stretched).")
     w("")
     for name, label in (("physical-2d", "physical"), ("as-published-2d", "as published")):
         for a in ANGLES:
-            src = os.path.join(out, "images", name, "impact_angle=%d" % a, "montage_side-phase.png")
+            src = os.path.join(out, "images", name, "impact_angle=%d.png" % a)
             if not os.path.exists(src):
                 continue
             dst = "%s-%02d.png" % (name, a)
@@ -556,18 +557,13 @@ def main(argv):
             w("")
             w("![%s %d deg](images/reproduction/%s)" % (label, a, dst))
             w("")
-
-    for sub, what, pattern in (("physical-2d-temperature", "physical, 45 deg, temperature (the study's Fig. 5)",
-                                "montage_side-temperature.png"),
-                               ("physical-3d", "physical, 3D, 45 deg (the study's Fig. 6)", "montage_oblique-phase.png")):
-        src = os.path.join(out, "images", sub, pattern)
-        if os.path.exists(src):
-            dst = sub + ".png"
-            shutil.copyfile(src, os.path.join(img, dst))
-            w("**%s**" % what)
-            w("")
-            w("![%s](images/reproduction/%s)" % (what, dst))
-            w("")
+    src = os.path.join(out, "images", "physical-3d", "montage_oblique-phase.png")
+    if os.path.exists(src):
+        shutil.copyfile(src, os.path.join(img, "physical-3d.png"))
+        w("**physical, 3D, 45 deg** (the study's Fig. 6; `splatsph render`, oblique view)")
+        w("")
+        w("![physical 3D 45 deg](images/reproduction/physical-3d.png)")
+        w("")
 
     # wall time
     w("## Wall time of every run")
