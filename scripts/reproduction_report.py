@@ -59,6 +59,8 @@ class Run:
             self.case = tomllib.load(f)
         with open(os.path.join(self.dir, "run.json")) as f:
             self.record = json.load(f)
+        path = os.path.join(self.dir, "metrics_summary.json")
+        self.summary = json.load(open(path)) if os.path.exists(path) else {}
         self.series = {}
         path = os.path.join(self.dir, "metrics.csv")
         if os.path.exists(path):
@@ -197,14 +199,16 @@ def save(fig, path):
 
 def fig_xi_angle(models, path):
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    for (name, label), style in zip(MODELS, ["o-", "o--", "s-", "s--"]):
-        runs = [r for r in models.get(name, []) if r.end != "unstable"]
+    for k, ((name, label), style) in enumerate(zip(MODELS, ["o-", "o--", "s-", "s--"])):
+        runs = [r for r in models.get(name, []) if r.over and r.end != "unstable"]
         if not runs:
             continue
         runs.sort(key=lambda r: r.angle)
-        ax.plot([r.angle for r in runs], [r.get("flattening_ratio_max") for r in runs], style, label=label + ": max")
-        ax.plot([r.angle for r in runs], [r.get("flattening_ratio_final") for r in runs], style, alpha=0.4,
-                label=label + ": final")
+        colour = "C%d" % k
+        ax.plot([r.angle for r in runs], [r.get("flattening_ratio_max") for r in runs], style, color=colour,
+                label=label + ": max")
+        ax.plot([r.angle for r in runs], [r.get("flattening_ratio_final") for r in runs], style, color=colour,
+                alpha=0.35, label=label + ": final")
     ax.set_xlabel("impact angle from the normal (deg)")
     ax.set_ylabel("flattening ratio  xi = D/d")
     ax.set_title("xi against the impact angle (2D; the study's Fig. 9 covers 45-75 deg)")
@@ -424,6 +428,26 @@ def main(argv):
         w("- %s: the verdict held at %d of %d angles." % (key, n, tot))
     w("")
 
+    # why the verdicts differ
+    differ = [a for a in ANGLES if a in phys and phys[a].over and phys[a].splashed is not None
+              and phys[a].splashed != STUDY_SPLASH[a]]
+    if differ:
+        w("### Where the physical model's verdict differs from the study's")
+        w("")
+        for a in differ:
+            r = phys[a]
+            w("- %d deg: %s; the study: %s. Ejected mass %s of the droplet at the end (largest %s), %s fragments "
+              "at the end (most %s)." % (
+                  a, yes(r.splashed), yes(STUDY_SPLASH[a]), f(r.get("ejected_mass_fraction")),
+                  f(r.get("ejected_mass_fraction_max")), r.row.get("fragments", "?"), r.row.get("fragments_max", "?")))
+        w("")
+        w("Eq. 18 with a realistic sigma predicts splashing at every angle of Table 2 (critical angle %.1f deg), "
+          "as these runs do; the study's 44 deg follows from Eq. 18 only with sigma = %.1f N/m. In 2D the lamella "
+          "is a sheet that, once the frozen layer has taken its lower part, leaves a liquid film about one particle "
+          "thick that breaks into drops (docs/physics-models.md, \"Freezing at the contact\"); without an ambient "
+          "gas the drops fly on and count as ejecta." % (theta_c, sigma_44))
+        w("")
+
     # Fig. 9
     fig_xi_angle(models, os.path.join(img, "xi-angle.png"))
     w("## Flattening ratio against the angle (Fig. 9)")
@@ -534,8 +558,9 @@ def main(argv):
         for name, _ in MODELS:
             r = by_angle(models[name]).get(a)
             st = r.get("solidification_time") if r else None
-            cells.append("n/a" if r is None else (f(st * 1e6, 1) if st else "not solid (%s at %s us)" % (
-                r.end, f(r.final_us, 1))))
+            why = (r.summary.get("null_reasons") or {}).get("solidification_time", "") if r else ""
+            cells.append("n/a" if r is None else (f(st * 1e6, 1) if st else "not solid (%s at %s us%s)" % (
+                r.end, f(r.final_us, 1), ": " + why if why else "")))
         w("| %d | %s |" % (a, " | ".join(cells)))
     w("")
 
