@@ -42,11 +42,22 @@ fi
 ANGLES=0,10,15,30,40,45,60,75
 export OMP_WAIT_POLICY=passive
 
-sweep() {
+sweep() {  # a run that fails or is stopped leaves its frames; the report says how far it got
   local name="$1"
   shift
   echo "== $name"
-  "$BIN" sweep "$@" -o "$OUT/$name" -j "$J" -t 1
+  "$BIN" sweep "$@" -o "$OUT/$name" -j "$J" -t 1 || echo "reproduce.sh: sweep $name: not every run finished (above)"
+}
+
+# A run stopped before its end (Ctrl-C, a wall-time limit) has frames but no metrics: measure what it has.
+measure_unfinished() {
+  local run pvd
+  for run in "$OUT"/*/*/; do
+    pvd=$(ls "$run"*.pvd 2>/dev/null | head -1)
+    [ -n "$pvd" ] && [ ! -f "$run/metrics_summary.json" ] || continue
+    echo "== measuring $(basename "$(dirname "$run")")/$(basename "$run") as far as it ran"
+    "$BIN" metrics "$pvd" -o "$run/metrics.csv" --json "$run/metrics_summary.json" >/dev/null || true
+  done
 }
 
 # The splats in the style of the study's Figs. 2-8: each 2D run at 1 and 10 us and at its end, zoomed on
@@ -87,4 +98,5 @@ if [ "$RUN" = 1 ]; then
   fi
 fi
 
+measure_unfinished
 /usr/bin/python3 scripts/reproduction_report.py "$OUT" docs
