@@ -39,6 +39,27 @@ TEST(FragmentAnalysis, DetachedClusterIsOneFragmentWithItsMassFraction) {
   EXPECT_NEAR(r.sauterMeanDiameter, std::cbrt(6 * volume / splat::testing::kPi), 1e-15);
 }
 
+TEST(FragmentAnalysis, FrozenEjectaPiledAtTheSubstratesEdgeAreNotTheSplat) {
+  // The splat (1000 particles) and, beside it on the substrate, a heavier block of particles the solver
+  // froze as they left the box (Ejected = 1): the splat stays the main cluster, the pile is ejecta.
+  std::vector<int> labels;
+  FrameDroplets s = splatWithFragment(20, labels);
+  const std::size_t before = s.size();
+  addBlock(s, {60e-6, 0.0, 0.5e-6}, 2, 2, 400);  // 1600 particles standing on the substrate
+  labels.resize(s.size(), 2);
+  s.ejectedKnown = true;
+  s.ejected.assign(s.size(), 0);
+  for (std::size_t i = before; i < s.size(); ++i) s.ejected[i] = 1;
+  const FragmentResult r = analyzeFragments(s, labels, FragmentOptions{});
+  EXPECT_EQ(r.mainLabel, 0);
+  EXPECT_EQ(r.mainMembers.size(), 1000u);
+  EXPECT_EQ(r.ejecta, 2);
+  EXPECT_NEAR(r.ejectedMassFraction, 1620.0 / 2620.0, 1e-12);
+  // Without the flag the pile, touching and heavier, would be the splat.
+  s.ejectedKnown = false;
+  EXPECT_EQ(analyzeFragments(s, labels, FragmentOptions{}).mainLabel, 2);
+}
+
 TEST(FragmentAnalysis, SplashVerdictFlipsAtTheThreshold) {
   std::vector<int> labels;
   const FrameDroplets s = splatWithFragment(20, labels);

@@ -36,7 +36,12 @@ FragmentResult analyzeFragments(const FrameDroplets& set, const std::vector<int>
     ++c.particles;
     c.mass += set.mass[i];
     c.volume += set.density[i] > 0.0 ? set.mass[i] / set.density[i] : 0.0;
-    if (frame.height(set.point(i)) <= contact) c.touchesSubstrate = true;
+    // Frozen ejecta (the solver's Ejected flag) do not make a cluster part of the substrate: a lamella that
+    // slides off the substrate's end piles up there, frozen as it leaves the box, in a column that touches
+    // the substrate's edge and would be taken for the splat (the 2D 75 deg run: 308 particles, one cell
+    // wide).
+    if (frame.height(set.point(i)) <= contact && !(set.ejectedKnown && set.ejected[i] != 0))
+      c.touchesSubstrate = true;
     r.dropletMass += set.mass[i];
   }
   // Main splat: most massive cluster touching the substrate, else the most massive one.

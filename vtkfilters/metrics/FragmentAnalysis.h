@@ -20,7 +20,7 @@ struct ClusterSummary {
   double mass = 0.0;
   double volume = 0.0;              ///< sum m/rho (m^2 per depth in 2D)
   double equivalentDiameter = 0.0;  ///< sphere (3D) or circle (2D) of the same volume
-  bool touchesSubstrate = false;
+  bool touchesSubstrate = false;    ///< a particle not marked Ejected is within contactHeight of it
 };
 
 struct FragmentResult {
