@@ -53,7 +53,7 @@ sweep() {  # a run that fails or is stopped leaves its frames; the report says h
 measure_unfinished() {
   local run pvd
   for run in "$OUT"/*/*/; do
-    pvd=$(ls "$run"*.pvd 2>/dev/null | head -1)
+    pvd=$(ls "$run"*.pvd 2>/dev/null | head -1 || true)
     [ -n "$pvd" ] && [ ! -f "$run/metrics_summary.json" ] || continue
     echo "== measuring $(basename "$(dirname "$run")")/$(basename "$run") as far as it ran"
     "$BIN" metrics "$pvd" -o "$run/metrics.csv" --json "$run/metrics_summary.json" >/dev/null || true
@@ -69,7 +69,7 @@ zoom() {  # SWEEP: one PNG per run in $OUT/images/SWEEP/
   mkdir -p "$OUT/images/$name"
   for run in "$OUT/$name"/*/; do
     local png="$OUT/images/$name/$(basename "$run").png" pvd
-    pvd=$(ls "$run"*.pvd 2>/dev/null | head -1)
+    pvd=$(ls "$run"*.pvd 2>/dev/null | head -1 || true)
     [ -n "$pvd" ] && [ -f "$run/run.json" ] && [ ! -f "$png" ] || continue
     pvpython pvplugin/scripts/splat_zoom.py "$pvd" "$png" --times "1,10,$(end_us "$run")" --x=-450,900 --z=-5,70 \
       >/dev/null

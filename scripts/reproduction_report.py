@@ -101,6 +101,12 @@ class Run:
         t = self.get("final_time")
         return None if t is None else t * 1e6
 
+    def left_fraction(self):
+        """Share of the droplet's particles the solver no longer counts as deposit at the end (frozen
+        ejecta: left the box over the substrate, or not chained to the frozen splat), from DepositParticles."""
+        dep = [x for x in self.series.get("DepositParticles", []) if x is not None]
+        return 1.0 - dep[-1] / dep[0] if len(dep) >= 2 and dep[0] > 0 else None
+
     def unstable_step(self):
         return self.record.get("steps")
 
@@ -183,7 +189,9 @@ def verdict(run):
     s = run.splashed
     if s is None:
         return "n/a"
-    return ("splash" if s else "deposit") + " (%.0f %%)" % (100 * (run.get("ejected_mass_fraction") or 0.0))
+    text = ("splash" if s else "deposit") + " (%.0f %%" % (100 * (run.get("ejected_mass_fraction") or 0.0))
+    left = run.left_fraction()
+    return text + ("; %.0f %% off)" % (100 * left) if left is not None else ")")
 
 
 def yes(b):
@@ -370,7 +378,10 @@ def main(argv):
     w("Single-phase SPH has no ambient gas: a corona splash cannot appear, only break-up of the lamella "
       "and drops thrown off it. A run splashed when its ejecta (clusters not connected to the splat, "
       "at least 5 particles) carry more than 1 % of the droplet's mass in some frame (docs/metrics.md, "
-      "\"Fragments and splash\"); the tables give the ejected fraction of the last frame in brackets.")
+      "\"Fragments and splash\"). The tables give, in brackets, the mass in fragments in the last frame and "
+      "the share the solver counts as off the splat (particles that left the box over the substrate, or were "
+      "not chained to it when it froze). The two differ where the 2D splat is a chain of pieces more than "
+      "1.5 dx apart lying on the substrate: each piece counts as a fragment, though it never left.")
     w("")
 
     # Table 2

@@ -51,8 +51,8 @@ def make_sweep(out, name, runs):
             with open(os.path.join(rd, "run.json"), "w") as j:
                 j.write('{"end": "%s", "steps": %d}' % (end, steps))
             with open(os.path.join(rd, "metrics.csv"), "w") as m:
-                m.write("Time,FlatteningRatio,FrontHeightMean,AspectRatio\n")
-                m.write("0,1,,\n1e-06,%g,1.5e-06,\n%g,%g,3e-06,\n" % (xi * 0.9, t_end, xi))
+                m.write("Time,FlatteningRatio,FrontHeightMean,AspectRatio,DepositParticles\n")
+                m.write("0,1,,,1200\n1e-06,%g,1.5e-06,,1000\n%g,%g,3e-06,,800\n" % (xi * 0.9, t_end, xi))
             w.writerow([run, angle, "done", end, 10.0, steps, 3, t_end, xi, xi * 1.1,
                         "" if splashed is None else str(splashed).lower(), ejected, solid])
 
@@ -80,12 +80,12 @@ def main():
         table2 = [line for line in md.splitlines() if line.startswith("| 0 | 547 |")]
         expect(len(table2) == 1, "no Table 2 row for 0 deg with K = 547")
         row0 = [c.strip() for c in table2[0].split("|")[1:-1]] if table2 else []
-        expect(row0[5:7] == ["splash (9 %)", "splash (20 %)"], "0 deg physical cells: %s" % row0[5:7])
+        expect(row0[5:7] == ["splash (9 %; 33 % off)", "splash (20 %; 33 % off)"], "0 deg physical cells: %s" % row0[5:7])
         expect(row0[7] == "unstable at 0.12 us (step 120)", "0 deg as-published cell: %s" % row0[7:8])
         row45 = [line for line in md.splitlines() if line.startswith("| 45 | 354 |")][0].split("|")[1:-1]
         expect([c.strip() for c in row45[2:5]] == ["deposit", "splash", "deposit"],
                "45 deg study / Eq. 18 cells: %s" % row45[2:5])
-        expect(row45[5].strip() == "deposit (0 %)" and row45[7].strip().startswith("not finished (interrupted"),
+        expect(row45[5].strip() == "deposit (0 %; 33 % off)" and row45[7].strip().startswith("not finished (interrupted"),
                "45 deg run cells: %s" % row45[5:8])
         held = [line for line in md.splitlines() if line.startswith("| 45 | ") and "held" not in line
                 and "(" in line and "/" in line and "**no**" in line]
