@@ -61,7 +61,9 @@ struct Job {
   const SweepRun* run = nullptr;
   std::string dir, pvd, log;
   SweepRunState state = SweepRunState::Fresh;
-  enum Stage { Waiting, Running, Measuring, Over, Failed } stage = Waiting;
+  // Queued: not started yet (the main loop starts it in grid order); Waiting: its run is over and its
+  // metrics wait for a free slot (started by the loop after the exits, never by the main loop).
+  enum Stage { Queued, Waiting, Running, Measuring, Over, Failed } stage = Queued;
   pid_t pid = -1;
   std::chrono::steady_clock::time_point started;
   std::string failure;
@@ -272,7 +274,7 @@ void addSweepCommand(CLI::App& app, int& exit_code) {
       }
       while (!sig && running < args->parallel && next < jobs.size()) {
         Job& j = jobs[next++];
-        if (j.stage == Job::Over) continue;
+        if (j.stage != Job::Queued) continue;  // kept, or already started below
         std::cerr << tag(j) << ": "
                   << (j.state == SweepRunState::Resumable      ? "continuing from its checkpoint"
                       : j.state == SweepRunState::NeedsMetrics ? "measuring"

@@ -117,6 +117,22 @@ TEST_F(Sweep, RunsTheGridKeepsWhatIsDoneAndSummarisesEveryRun) {
       << slurp(dir_ / "b.err");
   EXPECT_EQ(slurp(dir_ / "b.err").find("running"), std::string::npos);
   EXPECT_EQ(fs::last_write_time(dir_ / "s" / names[0] / "run.json"), mtime);
+  // Runs whose metrics are gone (a newer splatsph to measure them with) are measured again, two at a time,
+  // each once: the sweep used to start a waiting run's metrics twice and then wait forever for the first.
+  for (const auto& name : names) fs::remove(dir_ / "s" / name / "metrics_summary.json");
+  // (a hang is caught by the test's ctest timeout)
+  ASSERT_EQ(
+      run(sweep("--grid droplet.impact_angle=0,60 --grid numerics.spacing=2.5e-6,3e-6", "s") + " -j 2", "d"),
+      0)
+      << slurp(dir_ / "d.err");
+  const std::string d = slurp(dir_ / "d.err");
+  std::size_t measured = 0;
+  for (auto at = d.find(": measuring"); at != std::string::npos; at = d.find(": measuring", at + 1))
+    ++measured;
+  EXPECT_EQ(measured, 4u) << d;
+  for (const auto& name : names) EXPECT_TRUE(fs::exists(dir_ / "s" / name / "metrics_summary.json")) << name;
+  EXPECT_NE(slurp(dir_ / "d.out").find("sweep: 4 of 4 runs done"), std::string::npos)
+      << slurp(dir_ / "d.out");
 }
 
 TEST_F(Sweep, AnInterruptedSweepContinuesItsRunsFromTheirCheckpoints) {
