@@ -491,11 +491,12 @@ def main(argv):
     w("![xi(t)](images/reproduction/xi-time.png)")
     w("")
     if r3 is not None:
-        w("The 3D run stops at %s us (%s steps, %s s on 2 threads): about 80 s of wall time per us of flow on this "
-          "machine, so the 300 us to solidification are out of reach here. At its end xi = %s, against %s in 2D "
-          "at the same time." % (
-              f(r3.final_us, 1), r3.record.get("steps"), f(r3.wall, 0), f(r3.series.get("FlatteningRatio", [None])[-1]),
-              f(xi_at(phys.get(45), (r3.get("final_time") or 0.0)))))
+        per_us = (r3.wall or 0.0) / r3.final_us if r3.final_us else None
+        w("The 3D run stops at %s us (%s steps, %s s on 2 threads: %s s of wall time per us of flow), so the "
+          "300 us to solidification are out of reach on this machine. At its end xi = %s, against %s in 2D at the "
+          "same time." % (
+              f(r3.final_us, 1), r3.record.get("steps"), f(r3.wall, 0), f(per_us, 0),
+              f(r3.series.get("FlatteningRatio", [None])[-1]), f(xi_at(phys.get(45), (r3.get("final_time") or 0.0)))))
     else:
         w("No 3D run (scripts/reproduce.sh --no-3d).")
     w("")
