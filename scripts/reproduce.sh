@@ -6,8 +6,8 @@
 #
 # Every number in the report comes from these runs. The sweeps are resumable: run the script again
 # after an interruption and finished runs are kept, interrupted ones continue from their checkpoints.
-# On the 2-core reference machine the whole set takes about 2 hours (docs/reproduction.md lists the
-# wall time of every run). Needs the Release build (scripts/setup.sh, then cmake --build build).
+# On the 2-core reference machine the 45 runs take 3.4 CPU-hours, about 2 hours two at a time
+# (docs/reproduction.md lists the wall time of every run). Needs the Release build (scripts/setup.sh, then cmake --build build).
 #
 #   physical-2d          the project's model (cases/ysz-2d-45deg.toml) at the angles of Table 2, dx = 1.5 um
 #   physical-2d-dx3      the same at dx = 3 um: the splash verdict at a second resolution (item 5)
