@@ -554,7 +554,10 @@ def main(argv):
     w("")
     w("The Neumann front is that of a liquid half-space on an isothermal wall (lambda = %.3f); under a splat a "
       "few um thick the front slows once the liquid above it has lost its superheat, and stops at the "
-      "splat's thickness." % lam)
+      "splat's thickness. The mean front height is taken over the particles the solver counts as deposit; until "
+      "the splat freezes these include drops in flight over the substrate, whose own liquid/solid boundaries lie "
+      "tens of um up. That is what the as-published curve measures: its droplet is a spray (Table 2), and the "
+      "curve is not a frozen layer." % lam)
     w("")
 
     # solidification time
