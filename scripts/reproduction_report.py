@@ -205,6 +205,24 @@ def save(fig, path):
     plt.close(fig)
 
 
+def finish(fig, ax, path, xlabel, ylabel, title, legend=8, ncol=1, grid=True):
+    """Labels, legend and grid of one of the report's plots, then saves it."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=legend, ncol=ncol)
+    if grid:
+        ax.grid(alpha=0.3, which="both")
+    save(fig, path)
+
+
+def points(run, key, scale=1.0):
+    """(t in us, scale * value) of a metric over the run's frames where it is defined."""
+    if run is None or key not in run.series:
+        return []
+    return [(t * 1e6, v * scale) for t, v in zip(run.series["Time"], run.series[key]) if t is not None and v is not None]
+
+
 def fig_xi_angle(models, path):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for k, ((name, label), style) in enumerate(zip(MODELS, ["o-", "o--", "s-", "s--"])):
@@ -217,12 +235,8 @@ def fig_xi_angle(models, path):
                 label=label + ": max")
         ax.plot([r.angle for r in runs], [r.get("flattening_ratio_final") for r in runs], style, color=colour,
                 alpha=0.35, label=label + ": final")
-    ax.set_xlabel("impact angle from the normal (deg)")
-    ax.set_ylabel("flattening ratio  xi = D/d")
-    ax.set_title("xi against the impact angle (2D; the study's Fig. 9 covers 45-75 deg)")
-    ax.legend(fontsize=7, ncol=2)
-    ax.grid(alpha=0.3)
-    save(fig, path)
+    finish(fig, ax, path, "impact angle from the normal (deg)", "flattening ratio  xi = D/d",
+           "xi against the impact angle (2D; the study's Fig. 9 covers 45-75 deg)", legend=7, ncol=2)
 
 
 def fig_xi_time(runs, path):
@@ -233,12 +247,7 @@ def fig_xi_time(runs, path):
         t = [x * 1e6 for x in run.series["Time"]]
         ax.plot(t, run.series["FlatteningRatio"], label=label)
     ax.set_xscale("symlog", linthresh=1.0)
-    ax.set_xlabel("time (us)")
-    ax.set_ylabel("flattening ratio  xi")
-    ax.set_title("xi(t) at 45 deg in 2D and 3D (the study's Fig. 10)")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    save(fig, path)
+    finish(fig, ax, path, "time (us)", "flattening ratio  xi", "xi(t) at 45 deg in 2D and 3D (the study's Fig. 10)")
 
 
 def fig_xi_re(points, m, d, path):
@@ -259,12 +268,8 @@ def fig_xi_re(points, m, d, path):
             pf.append(math.sqrt((we + 12) / (3 * (1 - math.cos(math.radians(90))) + 4 * we / math.sqrt(x))))
         ax.plot(xs, pf, "-.", label="Pasandideh-Fard 1996 (3D, no freezing, theta_a = 90 deg)")
         ax.set_xscale("log")
-    ax.set_xlabel("Reynolds number  rho d V / mu")
-    ax.set_ylabel("flattening ratio  xi")
-    ax.set_title("xi against Re, normal impact (the study's Fig. 11)")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3, which="both")
-    save(fig, path)
+    finish(fig, ax, path, "Reynolds number  rho d V / mu", "flattening ratio  xi",
+           "xi against Re, normal impact (the study's Fig. 11)", legend=7)
 
 
 def fig_front(runs, m, t_wall, t_liquid, path):
@@ -272,10 +277,7 @@ def fig_front(runs, m, t_wall, t_liquid, path):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     tmax = 0.0
     for label, run in runs:
-        if run is None or "FrontHeightMean" not in run.series:
-            continue
-        pts = [(t * 1e6, h * 1e6) for t, h in zip(run.series["Time"], run.series["FrontHeightMean"])
-               if t is not None and h is not None]
+        pts = points(run, "FrontHeightMean", 1e6)
         if pts:
             ax.plot([p[0] for p in pts], [p[1] for p in pts], label=label + ": mean front height")
             tmax = max(tmax, pts[-1][0])
@@ -283,12 +285,8 @@ def fig_front(runs, m, t_wall, t_liquid, path):
     ts = [tmax * k / 200.0 for k in range(201)]
     ax.plot(ts, [2 * lam * math.sqrt(a_s * t * 1e-6) * 1e6 for t in ts], "k--",
             label="Neumann s = 2 lambda sqrt(alpha_s t), lambda = %.3f" % lam)
-    ax.set_xlabel("time (us)")
-    ax.set_ylabel("frozen-layer thickness (um)")
-    ax.set_title("Frozen layer at 45 deg (2D) against the Neumann solution")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    save(fig, path)
+    finish(fig, ax, path, "time (us)", "frozen-layer thickness (um)",
+           "Frozen layer at 45 deg (2D) against the Neumann solution")
     return lam, a_s
 
 
@@ -308,26 +306,17 @@ def fig_solidification(models, path):
             ax.bar(xs, ys, width, label=label)
     ax.axhline(STUDY_SOLID_US, color="k", ls="--", label="the study, 45 deg: about 300 us")
     ax.set_xticks(range(len(ANGLES)), [str(a) for a in ANGLES])
-    ax.set_xlabel("impact angle (deg)")
-    ax.set_ylabel("complete solidification of the deposit (us)")
-    ax.set_title("Solidification time")
-    ax.legend(fontsize=7)
-    save(fig, path)
+    finish(fig, ax, path, "impact angle (deg)", "complete solidification of the deposit (us)", "Solidification time",
+           legend=7, grid=False)
 
 
 def fig_aspect(run, path):
     fig, ax = plt.subplots(figsize=(7, 3.6))
-    if run is not None and "AspectRatio" in run.series:
-        pts = [(t * 1e6, a) for t, a in zip(run.series["Time"], run.series["AspectRatio"])
-               if t is not None and a is not None]
+    pts = points(run, "AspectRatio")
+    if pts:
         ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label="physical model, 3D, dx 3 um")
     ax.axhline(STUDY_ASPECT_RATIO, color="k", ls="--", label="the study: 1.39 (final splat, 300 us)")
-    ax.set_xlabel("time (us)")
-    ax.set_ylabel("aspect ratio (major / minor axis)")
-    ax.set_title("3D splat at 45 deg: aspect ratio")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    save(fig, path)
+    finish(fig, ax, path, "time (us)", "aspect ratio (major / minor axis)", "3D splat at 45 deg: aspect ratio")
 
 
 # --- the report ----------------------------------------------------------------------------------------
