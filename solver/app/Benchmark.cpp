@@ -1,7 +1,6 @@
 #include "Benchmark.h"
 
 #include <omp.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -12,6 +11,7 @@
 
 #include "case/CaseReader.h"
 #include "case/Schema.h"
+#include "common/ProcessUsage.h"
 #include "sim/Simulation.h"
 
 #ifndef SPLAT_SOURCE_DIR
@@ -21,30 +21,18 @@
 namespace splat {
 
 namespace {
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
-}
-
-double peakRssBytes() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return 1024.0 * static_cast<double>(u.ru_maxrss);  // Linux: kilobytes
-}
-
 BenchResult runOne(const Case& c, const std::string& scene, int threads, long steps, long warmup) {
   omp_set_num_threads(threads);
-  const double rss0 = peakRssBytes();
+  const double rss0 = processPeakRssBytes();
   auto sim = makeSimulation(c);
   const RunEstimate est = sim->estimate();
   for (long s = 0; s < warmup; ++s) sim->step();
   const double pairs0 = sim->pairEvaluations();
-  const double cpu0 = cpuSeconds();
+  const double cpu0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (long s = 0; s < steps; ++s) sim->step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu = cpuSeconds() - cpu0;
+  const double cpu = processCpuSeconds() - cpu0;
   BenchResult r;
   r.scene = scene;
   r.kernel = kernelName(c.numerics.kernel);
@@ -61,7 +49,7 @@ BenchResult runOne(const Case& c, const std::string& scene, int threads, long st
   r.particle_steps_per_cpu_s = static_cast<double>(r.particles) * steps / cpu;
   r.pairs_per_s = pairs / wall;
   r.mean_neighbours = pairs / (static_cast<double>(r.fluid) * steps);
-  r.peak_rss_bytes = peakRssBytes();
+  r.peak_rss_bytes = processPeakRssBytes();
   r.rss_growth_per_particle = (r.peak_rss_bytes - rss0) / r.particles;
   r.model_bytes_per_particle = est.memory_bytes / r.particles;
   return r;

@@ -10,6 +10,7 @@
 #include "CaseWarnings.h"
 #include "case/CaseReader.h"
 #include "case/ImpactNumbers.h"
+#include "case/QualityPreset.h"
 #include "kernel/KernelConstants.h"
 
 namespace splat {
@@ -73,6 +74,40 @@ void timeSteps(Simulation& sim, RunEstimate& e, double max_seconds, int max_step
   e.threads = omp_get_max_threads();
 }
 
+namespace {
+
+/// The quality preset and what it was measured to cost and miss on the reference case.
+void printQuality(std::ostream& os, const Case& c) {
+  const std::string name = qualityPresetNames().at(static_cast<std::size_t>(c.quality));
+  const double dx = qualityPresetSpacing(name, c.dimension);
+  if (std::abs(c.numerics.spacing - dx) > 1e-9 * dx) {
+    line(os, "quality               \"%s\" (dx = %.3g um) is not used: the case sets numerics.spacing",
+         name.c_str(), dx * 1e6);
+    return;
+  }
+  const QualityMeasurement* m = qualityMeasurement(name, c.dimension);
+  if (!m) {
+    line(os, "quality               \"%s\": dx = %.3g um (3D presets: error and cost not measured)",
+         name.c_str(), dx * 1e6);
+    return;
+  }
+  line(os,
+       "quality               \"%s\": dx = %.3g um; on the reference case (45 deg, to 10 us, one thread) "
+       "%.0f s, "
+       "%.0f MiB peak, %.0f MiB on disk (docs/accuracy-speed.md)",
+       name.c_str(), dx * 1e6, m->wall_seconds, m->peak_memory_bytes / 1048576.0, m->disk_bytes / 1048576.0);
+  if (m->reference)
+    line(os, "                      the study's finest run: its own error is not measured");
+  else
+    line(os,
+         "                      expected error against dx = 0.75 um: xi final %+.0f %%, xi max %+.0f %%, "
+         "deposited mass %+.0f %%, frozen layer at 10 us %+.0f %%",
+         100 * m->error_xi_final, 100 * m->error_xi_max, 100 * m->error_deposited_mass,
+         100 * m->error_frozen_layer);
+}
+
+}  // namespace
+
 void printCheckReport(std::ostream& os, const Case& c, const RunEstimate& e, bool with_resolved_case) {
   if (with_resolved_case) os << resolvedCaseToml(c) << "\n";
   const double deg = 180.0 / kPi;
@@ -94,6 +129,7 @@ void printCheckReport(std::ostream& os, const Case& c, const RunEstimate& e, boo
   line(os, "particles             %ld fluid + %ld wall = %ld", e.fluid_particles, e.wall_particles,
        e.fluid_particles + e.wall_particles);
   line(os, "spacing, h            %.4g m, %.4g m", c.numerics.spacing, c.smoothingLength());
+  if (c.quality != CaseQuality::Custom) printQuality(os, c);
   line(os, "sound speed c0        %.4g m/s", e.sound_speed);
   line(os, "dt (initial)          %.4g s, governed by the %s limit", e.dt, e.governing_limit.c_str());
   line(os, "steps to t = %.4g s  %ld (estimate at the initial dt)", c.time.end, e.steps);

@@ -13,6 +13,7 @@
 #include "case/ImpactNumbers.h"
 #include "common/AtomicFile.h"
 #include "common/Error.h"
+#include "common/ProcessUsage.h"
 #include "kernel/KernelConstants.h"
 
 namespace splat {
@@ -145,6 +146,11 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
                            {"wall_time_before_s", info.restart_wall_seconds}};
     j["wall_time_total_s"] = info.restart_wall_seconds + info.result.wall_seconds;
   }
+  // The process's peak resident memory (this segment's, after a restart): what a run of this case costs.
+  j["peak_memory_bytes"] = processPeakRssBytes();
+  // CPU seconds of every thread (this segment's): the cost where runs share the cores and wall time is
+  // stretched by the others.
+  j["cpu_time_s"] = processCpuSeconds();
   j["particles"] = {{"fluid", info.estimate.fluid_particles}, {"wall", info.estimate.wall_particles}};
   j["sound_speed"] = info.estimate.sound_speed;
   const auto& dt = info.dt;

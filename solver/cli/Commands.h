@@ -23,5 +23,6 @@ void addBenchCommand(CLI::App& app, int& exit_code);      // BenchCommand.cpp (c
 void addCalibrateCommand(CLI::App& app, int& exit_code);  // CalibrateCommand.cpp (surface tension)
 void addSweepCommand(CLI::App& app, int& exit_code);      // SweepCommand.cpp (a grid of runs)
 void addCompareCommand(CLI::App& app, int& exit_code);    // CompareCommand.cpp (runs' plots overlaid)
+void addStudyCommand(CLI::App& app, int& exit_code);      // StudyCommand.cpp (accuracy against cost)
 
 }  // namespace splat::cli

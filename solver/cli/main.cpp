@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   cli::addCalibrateCommand(app, exit_code);
   cli::addSweepCommand(app, exit_code);
   cli::addCompareCommand(app, exit_code);
+  cli::addStudyCommand(app, exit_code);
   cli::setCommandLine(argc, argv);
   // A first word that is neither an option nor a subcommand is a mistyped subcommand: say so (CLI11
   // would say "A subcommand is required", and with --help print the main help and exit 0).

@@ -7,6 +7,7 @@ add_library(splat_core
   case/CaseValidation.cpp
   case/ImpactNumbers.cpp
   case/ModelPreset.cpp
+  case/QualityPreset.cpp
   scene/SceneBuilder.cpp
   physics/ModelFactory.cpp
   physics/surface/CalibrationFile.cpp

@@ -1,4 +1,4 @@
-add_executable(splat_cli_tests CliTest.cpp BadInputTest.cpp RestartTest.cpp SweepTest.cpp)
+add_executable(splat_cli_tests CliTest.cpp BadInputTest.cpp RestartTest.cpp SweepTest.cpp StudyTest.cpp)
 target_link_libraries(splat_cli_tests PRIVATE splat_io VTK::IOXML nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(splat_cli_tests PRIVATE SPLATSPH_EXE="$<TARGET_FILE:splatsph>" SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")
 add_dependencies(splat_cli_tests splatsph)

@@ -3,6 +3,7 @@ add_executable(splat_unit_tests
   ImpactNumbersTest.cpp
   RunLoopTest.cpp
   SweepPlanTest.cpp
+  StudyTest.cpp
   RunPlotsTest.cpp
 )
 target_link_libraries(splat_unit_tests PRIVATE splat_app splat_core GTest::gtest GTest::gtest_main)

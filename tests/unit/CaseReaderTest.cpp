@@ -227,6 +227,35 @@ TEST(CaseReader, UnknownModelNamesTheAllowedPresets) {
   EXPECT_NE(e.find("\"custom\""), std::string::npos) << e;
 }
 
+TEST(CaseReader, QualityPresetSetsTheSpacingTheCaseLeavesOut) {
+  const Case plain = readCaseString("name = \"t\"\n", "t.toml");
+  EXPECT_EQ(plain.quality, CaseQuality::Custom);
+  const Case draft = readCaseString("name = \"t\"\nquality = \"draft\"\n", "t.toml");
+  EXPECT_EQ(draft.quality, CaseQuality::Draft);
+  EXPECT_DOUBLE_EQ(draft.numerics.spacing, 3e-6);
+  EXPECT_DOUBLE_EQ(readCaseString("name = \"t\"\nquality = \"fine\"\n", "t.toml").numerics.spacing, 0.75e-6);
+  // 3D rungs are coarser: 3, 2, 1.5 um.
+  EXPECT_DOUBLE_EQ(
+      readCaseString("name = \"t\"\nquality = \"standard\"\ndimension = 3\n", "t.toml").numerics.spacing,
+      2e-6);
+  // The case's own spacing and --set win; --set quality= chooses a preset for a case without one.
+  EXPECT_DOUBLE_EQ(readCaseString("name = \"t\"\nquality = \"fine\"\n[numerics]\nspacing = 2e-6\n", "t.toml")
+                       .numerics.spacing,
+                   2e-6);
+  EXPECT_DOUBLE_EQ(
+      readCaseString("name = \"t\"\nquality = \"fine\"\n", "t.toml", {{"numerics.spacing", "5e-6"}})
+          .numerics.spacing,
+      5e-6);
+  EXPECT_DOUBLE_EQ(readCaseString("name = \"t\"\n", "t.toml", {{"quality", "draft"}}).numerics.spacing, 3e-6);
+  // With the study's model: the model's numerics and the preset's spacing together.
+  const Case both = readCaseString("name = \"t\"\nmodel = \"as_published\"\nquality = \"draft\"\n", "t.toml");
+  EXPECT_EQ(both.numerics.kernel, KernelType::CubicSpline);
+  EXPECT_DOUBLE_EQ(both.numerics.spacing, 3e-6);
+  const std::string e = errorOf("name = \"x\"\nquality = \"best\"\n");
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"draft\""), std::string::npos) << e;
+}
+
 // Every case users copy from cases/ (the study's set under cases/study/ included) reads as it stands.
 TEST(CaseReader, EveryShippedCaseReads) {
   namespace fs = std::filesystem;

@@ -25,7 +25,8 @@ enum class PhaseModelType { None, Enthalpy };
 enum class SubstrateThermal { Isothermal, Conducting };
 enum class SurfaceTensionModel { None, LennardJones, PairwiseCosine, Csf };
 enum class LjEpsilonSource { Calibrated, Direct };
-enum class CaseModel { Custom, AsPublished };  ///< case/ModelPreset.h
+enum class CaseModel { Custom, AsPublished };              ///< case/ModelPreset.h
+enum class CaseQuality { Custom, Draft, Standard, Fine };  ///< case/QualityPreset.h
 
 using Vec3 = std::array<double, 3>;
 
@@ -147,8 +148,9 @@ struct OutputSpec {
 struct Case {
   int format_version = 1;
   std::string name = "case";
-  std::string source_file;              ///< where it was read from (for messages), not a key
-  CaseModel model = CaseModel::Custom;  ///< the preset its unset keys came from (case/ModelPreset.h)
+  std::string source_file;                    ///< where it was read from (for messages), not a key
+  CaseModel model = CaseModel::Custom;        ///< the preset its unset keys came from (case/ModelPreset.h)
+  CaseQuality quality = CaseQuality::Custom;  ///< the resolution preset (case/QualityPreset.h)
   int dimension = 2;
   Material material;
   std::string material_file;  ///< the material file it came from, if any

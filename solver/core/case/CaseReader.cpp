@@ -13,6 +13,7 @@
 
 #include "case/CaseValidation.h"
 #include "case/ModelPreset.h"
+#include "case/QualityPreset.h"
 #include "case/Schema.h"
 #include "common/Error.h"
 
@@ -280,6 +281,14 @@ Case readFromTable(toml::table root, const std::string& file, const std::string&
   if (const toml::node* m = root.get("model"); m && m->is_string()) {
     std::vector<KeyOverride> unset;
     for (auto& k : modelPresetKeys(m->as_string()->get()))
+      if (!root.at_path(k.path).node()) unset.push_back(std::move(k));
+    applyOverrides(root, unset);
+  }
+  if (const toml::node* q = root.get("quality"); q && q->is_string()) {
+    const toml::node* d = root.get("dimension");
+    const int dim = d && d->is_integer() ? static_cast<int>(d->as_integer()->get()) : 2;
+    std::vector<KeyOverride> unset;
+    for (auto& k : qualityPresetKeys(q->as_string()->get(), dim))
       if (!root.at_path(k.path).node()) unset.push_back(std::move(k));
     applyOverrides(root, unset);
   }

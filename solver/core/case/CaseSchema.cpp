@@ -2,6 +2,7 @@
 #include <stdexcept>
 
 #include "case/ModelPreset.h"
+#include "case/QualityPreset.h"
 #include "case/Schema.h"
 
 namespace splat {
@@ -56,6 +57,11 @@ Schema<Case> makeCaseSchema() {
       "a preset of keys the case leaves unset: \"as_published\" is the seed study's numerical model "
       "(summation density, cubic spline at h = dx, the Eq. 3 stress, dt <= 1 ns; "
       "docs/physics-models.md, \"The study's model as published\"); \"custom\": none");
+  s.enumeration<CaseQuality>(
+      "quality", [](C& c) -> CaseQuality& { return c.quality; }, qualityPresetNames(),
+      "a resolution preset for a case that leaves numerics.spacing unset: 2D \"draft\" 3 um, \"standard\" "
+      "1.5 um, \"fine\" 0.75 um (3D 3, 2, 1.5 um); measured error and cost in docs/accuracy-speed.md, "
+      "quoted by splatsph check; \"custom\": none");
   s.integer<int>(
       "dimension", [](C& c) -> int& { return c.dimension; }, "2 (x-z plane) or 3", 2, 3);
 

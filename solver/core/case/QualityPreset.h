@@ -1,0 +1,41 @@
+#pragma once
+// Quality presets: `quality = "draft" | "standard" | "fine"` sets the particle spacing a case leaves
+// unset -- a rung of the resolution ladder of `splatsph study`, whose measured error and cost on the
+// reference case (cases/ysz-2d-45deg.toml, 45 deg, to 10 us) each preset quotes in `splatsph check`
+// (docs/accuracy-speed.md; the numbers below are docs/accuracy-speed/presets.json, checked by the test
+// QualityPreset.QuotesTheCommittedStudy). A preset fills in only keys the case and --set leave out, as
+// the model presets do (case/ModelPreset.h).
+#include <string>
+#include <vector>
+
+#include "case/CaseReader.h"
+
+namespace splat {
+
+/// The names `quality` accepts ("custom": no preset).
+const std::vector<std::string>& qualityPresetNames();
+
+/// The spacing of a preset in `dimension` (2D 3, 1.5, 0.75 um; 3D 3, 2, 1.5 um); 0 for "custom".
+double qualityPresetSpacing(const std::string& name, int dimension);
+
+/// The keys a preset sets, as --set would give them; empty for "custom" or an unknown name.
+std::vector<KeyOverride> qualityPresetKeys(const std::string& name, int dimension);
+
+/// What a 2D preset was measured to cost and miss on the reference case (one thread, to 10 us): the
+/// relative error of each metric against the finest run of the study (0.75 um, the `fine` preset
+/// itself, whose own error is not measured).
+struct QualityMeasurement {
+  double spacing = 0.0;
+  double wall_seconds = 0.0;  ///< one thread, the reference case to 10 us
+  double peak_memory_bytes = 0.0;
+  double disk_bytes = 0.0;
+  double error_xi_final = 0.0;  ///< relative, against the finest run
+  double error_xi_max = 0.0;
+  double error_deposited_mass = 0.0;
+  double error_frozen_layer = 0.0;  ///< the frozen-layer thickness at 10 us
+  bool reference = false;           ///< the finest run: its error is not measured
+};
+/// The measurement of a 2D preset; nullptr for "custom" or a 3D case (not measured).
+const QualityMeasurement* qualityMeasurement(const std::string& name, int dimension);
+
+}  // namespace splat
