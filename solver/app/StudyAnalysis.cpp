@@ -8,22 +8,13 @@
 #include <numeric>
 #include <sstream>
 
+#include "JsonFile.h"
 #include "SweepPlan.h"
 
 namespace splat {
 namespace fs = std::filesystem;
 
 namespace {
-
-nlohmann::json readJsonFile(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;
-  }
-}
 
 std::optional<double> numberAt(const nlohmann::json& j, const char* key) {
   if (!j.is_object() || !j.contains(key)) return std::nullopt;
@@ -96,7 +87,9 @@ const std::vector<StudyMetric>& studyMetrics() {
       {"flattening_ratio_max", "largest flattening ratio xi", false},
       {"aspect_ratio_final", "final aspect ratio (3D)", false},
       {"deposited_mass_fraction", "deposited mass fraction (1 - ejected)", false},
-      {"solidification_time", "solidification time of the deposit (s)", false},
+      {"splat_solidification_time", "solidification time of the splat on the substrate (s)", false},
+      {"solidification_time", "solidification time of the deposit, drops over the substrate included (s)",
+       false},
       {"frozen_layer", "frozen-layer thickness (m)", false},
       {"splashed", "splash verdict", true},
   };
@@ -221,6 +214,17 @@ nlohmann::json analyseStudy(const StudyInput& in) {
     runs.push_back(j);
   }
 
+  // The noise floor: the largest |change| from the baseline over the noise runs, per metric.
+  std::vector<std::optional<double>> noise(nm);
+  long noise_runs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in.runs[i].axis != "noise") continue;
+    ++noise_runs;
+    for (std::size_t m = 0; m < nm; ++m)
+      if (values[i][m] && values[0][m])
+        noise[m] = std::max(noise[m].value_or(0.0), std::abs(*values[i][m] - *values[0][m]));
+  }
+
   // The ladder, coarse to fine as planned; the finest rung is the reference.
   std::vector<std::size_t> ladder;
   for (std::size_t i = 0; i < n; ++i)
@@ -246,8 +250,17 @@ nlohmann::json analyseStudy(const StudyInput& in) {
         f.push_back(values[i][m] ? *values[i][m] : std::nan(""));
       }
       ObservedOrder o = observedOrder(h, f);
-      if (std::any_of(f.begin(), f.end(), [](double x) { return std::isnan(x); }))
+      if (std::any_of(f.begin(), f.end(), [](double x) { return std::isnan(x); })) {
         o.note = "not measured on every rung";
+      } else if (noise[m] && (std::abs(f[1] - f[2]) <= *noise[m] || std::abs(f[0] - f[1]) <= *noise[m])) {
+        // A rung difference a run's own noise could make: no order can be read from it.
+        char b[160];
+        std::snprintf(b, sizeof b, "a rung difference (%.3g, %.3g) is within the noise floor %.3g",
+                      f[0] - f[1], f[1] - f[2], *noise[m]);
+        o.clean = false;
+        o.extrapolated.reset();
+        o.note = b;
+      }
       c["order"] = o.defined && o.order > 0 ? nlohmann::json(o.order) : nlohmann::json(nullptr);
       c["monotone"] = o.monotone;
       c["clean"] = o.clean;
@@ -276,6 +289,8 @@ nlohmann::json analyseStudy(const StudyInput& in) {
                                : nlohmann::json(nullptr);
       j["change_vs_baseline"][metrics[m].key] =
           v && base ? nlohmann::json(relativeError(*v, *base, b)) : nlohmann::json(nullptr);
+      j["beyond_noise"][metrics[m].key] =
+          v && base && noise[m] ? nlohmann::json(std::abs(*v - *base) > *noise[m]) : nlohmann::json(nullptr);
     }
   }
   nlohmann::json out;
@@ -284,6 +299,8 @@ nlohmann::json analyseStudy(const StudyInput& in) {
                               : nlohmann::json(nullptr);
   for (const auto& m : metrics)
     out["metrics"].push_back({{"key", m.key}, {"label", m.label}, {"boolean", m.boolean}});
+  out["noise_runs"] = noise_runs;
+  for (std::size_t m = 0; m < nm; ++m) out["noise_floor"][metrics[m].key] = optionalJson(noise[m]);
   out["runs"] = runs;
   out["convergence"] = convergence;
   return out;
@@ -339,9 +356,19 @@ std::string studyTable(const nlohmann::json& study) {
         num(m["flattening_ratio_final"], 1, "%.3f").c_str(),
         num(m["flattening_ratio_max"], 1, "%.3f").c_str(),
         num(m["deposited_mass_fraction"], 1, "%.3f").c_str(),
-        num(m["solidification_time"], 1e6, "%.1f").c_str(), num(m["frozen_layer"], 1e6, "%.2f").c_str(),
+        num(m["splat_solidification_time"], 1e6, "%.1f").c_str(), num(m["frozen_layer"], 1e6, "%.2f").c_str(),
         m["splashed"].is_null() ? "-" : (m["splashed"].get<bool>() ? "yes" : "no"));
     o << b;
+  }
+  if (study.value("noise_runs", 0L) > 0) {
+    o << "  noise floor (largest change of " << study["noise_runs"].get<long>() << " noise runs):";
+    for (const auto& m : studyMetrics()) {
+      const auto& f = study["noise_floor"][m.key];
+      if (f.is_null()) continue;
+      std::snprintf(b, sizeof b, " %s %.3g", m.key.c_str(), f.get<double>());
+      o << b;
+    }
+    o << "\n";
   }
   for (const auto& m : studyMetrics()) {
     const auto& c = study["convergence"][m.key];

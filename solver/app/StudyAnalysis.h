@@ -49,7 +49,10 @@ struct StudyInput {
   double layer_time = 1e-5;
 };
 
-/// study.json: the plan, each run's cost, metrics and errors, and the ladder's convergence per metric.
+/// study.json: the plan, each run's cost, metrics and errors, and the ladder's convergence per metric;
+/// with noise runs (axis "noise"), each metric's noise floor (the largest |change| from the baseline of a
+/// noise run, in the metric's units), whether each run's change exceeds it, and no clean order where a
+/// rung difference is within it.
 nlohmann::json analyseStudy(const StudyInput& in);
 
 /// study.csv: one row per run with its cost, every metric and every metric's error against the finest rung.

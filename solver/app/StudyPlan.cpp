@@ -19,11 +19,14 @@ GridAxis defaultLadder(int dimension) {
 std::vector<StudyRun> planStudy(const StudyPlan& plan) {
   std::set<std::string> keys;
   if (!plan.ladder.key.empty()) keys.insert(plan.ladder.key);
+  if (!plan.noise.key.empty() && !keys.insert(plan.noise.key).second)
+    throw CaseError("command line --noise " + plan.noise.key, 0, "", "the key is the ladder's too");
   for (const auto& v : plan.variations)
     if (!keys.insert(v.key).second)
       throw CaseError("command line --vary " + v.key, 0, "",
-                      v.key == plan.ladder.key ? "the key is the ladder's: vary it with --ladder"
-                                               : "the key is varied twice: give its values in one --vary");
+                      v.key == plan.ladder.key  ? "the key is the ladder's: vary it with --ladder"
+                      : v.key == plan.noise.key ? "the key is the noise runs' (--noise)"
+                                                : "the key is varied twice: give its values in one --vary");
   std::vector<StudyRun> runs;
   std::set<std::string> names;
   auto add = [&](const std::string& axis, const std::string& value, SweepRun r) {
@@ -60,6 +63,7 @@ std::vector<StudyRun> planStudy(const StudyPlan& plan) {
   };
   if (!plan.ladder.key.empty()) axisRuns(plan.ladder, "ladder");
   for (const auto& v : plan.variations) axisRuns(v, v.key);
+  if (!plan.noise.key.empty()) axisRuns(plan.noise, "noise");
   return runs;
 }
 
@@ -100,13 +104,15 @@ std::vector<GridAxis> defaultVariations(const StudyBaseline& b) {
       // No heat: no phase change either, and the solid a contact forms stays with its particle.
       {"physics.heat", {"none&physics.phase=none&physics.contact_freezing=particle"}},
   };
-  if (b.impact_speed > 0) {
-    char up[32], down[32];
-    std::snprintf(up, sizeof up, "%.10g", b.impact_speed * (1 + 1e-6));
-    std::snprintf(down, sizeof down, "%.10g", b.impact_speed * (1 - 1e-6));
-    v.push_back({"droplet.speed", {up, down}});
-  }
   return v;
+}
+
+GridAxis defaultNoise(double impact_speed) {
+  if (!(impact_speed > 0)) return {};
+  char up[32], down[32];
+  std::snprintf(up, sizeof up, "%.10g", impact_speed * (1 + 1e-6));
+  std::snprintf(down, sizeof down, "%.10g", impact_speed * (1 - 1e-6));
+  return {"droplet.speed", {up, down}};
 }
 
 }  // namespace splat

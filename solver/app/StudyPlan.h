@@ -17,11 +17,14 @@ struct StudyPlan {
   /// Each value is one run; "v&key2=v2&..." also sets the keys the choice needs with it (summation
   /// density: "summation&numerics.density_diffusion=0"), the run named by v alone.
   std::vector<GridAxis> variations;
+  /// Each value is one run changed by far less than any case could mean (the impact speed x (1 +- 1e-6)):
+  /// how far such runs spread from the baseline is the noise floor a choice's change must exceed.
+  GridAxis noise;  ///< key empty: none
 };
 
 struct StudyRun {
   SweepRun run;       ///< folder name, overrides (index: position in the study)
-  std::string axis;   ///< "baseline", "ladder" or the varied key
+  std::string axis;   ///< "baseline", "ladder", "noise" or the varied key
   std::string value;  ///< the value of the ladder or the varied key ("" for the baseline)
   long same_as = -1;  ///< >= 0: its resolved case is that run's; it is not run itself
 };
@@ -29,8 +32,8 @@ struct StudyRun {
 /// The default ladder of the matrix: 2D dx = 3, 1.5, 0.75, 0.375 um; 3D dx = 3, 2, 1.5 um.
 GridAxis defaultLadder(int dimension);
 
-/// The baseline, then the ladder coarse to fine as given, then the variations in order.
-/// Throws CaseError when the ladder's key is also varied or a key is varied twice.
+/// The baseline, then the ladder coarse to fine as given, the variations in order, the noise runs.
+/// Throws CaseError when the ladder's or the noise's key is also varied or a key is varied twice.
 std::vector<StudyRun> planStudy(const StudyPlan& plan);
 
 /// Marks each run whose resolved case (resolved[i], the TOML text) equals an earlier run's as the same as
@@ -49,14 +52,15 @@ struct StudyBaseline {
   double smoothing_ratio = 1.0;
   double sound_speed = 0.0;  ///< the c0 the run will have (10 x the impact speed when the case leaves 0)
   double cfl = 0.25;
-  double impact_speed = 0.0;  ///< droplet.speed: 0 leaves out the perturbation runs
 };
 
 /// The matrix around a case: every kernel, h/dx x 0.75 and x 1.25, c0 x 0.5 and x 2, the CFL
-/// coefficient x 0.5 and x 2, both density formulations, both viscosities, heat off; and the impact
-/// speed x (1 +- 1e-6), a change no measurement could resolve, whose spread of the metrics is the noise
-/// floor a choice's change must exceed to mean anything. Values equal to the case's own are planned too
-/// and merged into the baseline by mergeIdenticalRuns.
+/// coefficient x 0.5 and x 2, both density formulations, both viscosities, heat off. Values equal to
+/// the case's own are planned too and merged into the baseline by mergeIdenticalRuns.
 std::vector<GridAxis> defaultVariations(const StudyBaseline& b);
+
+/// The default noise runs: droplet.speed x (1 + 1e-6) and x (1 - 1e-6), a change no measurement could
+/// resolve; no axis (empty key) without an impact speed.
+GridAxis defaultNoise(double impact_speed);
 
 }  // namespace splat

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "Checkpoint.h"
+#include "JsonFile.h"
 #include "common/Error.h"
 #include "common/StateArchive.h"
 
@@ -62,16 +63,6 @@ std::string safe(const std::string& v) {
     out += ok ? ch : '_';
   }
   return out.empty() ? "_" : out;
-}
-
-nlohmann::json readJson(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;  // cut short by a kill: as if absent
-  }
 }
 
 bool isOver(const std::string& end) {
@@ -155,13 +146,13 @@ std::vector<SweepRun> planSweep(const std::vector<GridAxis>& axes) {
 }
 
 std::string runEnd(const std::string& run_dir) {
-  const nlohmann::json j = readJson(fs::path(run_dir) / "run.json");
+  const nlohmann::json j = readJsonFile(fs::path(run_dir) / "run.json");
   return j.is_object() && j.contains("end") && j["end"].is_string() ? j["end"].get<std::string>() : "";
 }
 
 SweepRunState sweepRunState(const std::string& run_dir) {
   const fs::path d(run_dir);
-  const bool metrics = readJson(d / "metrics_summary.json").is_object();
+  const bool metrics = readJsonFile(d / "metrics_summary.json").is_object();
   const std::string end = runEnd(run_dir);
   if (isOver(end)) return metrics ? SweepRunState::Done : SweepRunState::NeedsMetrics;
   const fs::path cp = d / checkpointFileName();
@@ -224,8 +215,8 @@ std::string sweepSummaryCsv(const std::string& sweep_dir, const std::vector<Grid
   std::vector<nlohmann::json> summaries, records;
   for (const auto& r : runs) {
     const fs::path d = fs::path(sweep_dir) / r.name;
-    summaries.push_back(readJson(d / "metrics_summary.json"));
-    records.push_back(readJson(d / "run.json"));
+    summaries.push_back(readJsonFile(d / "metrics_summary.json"));
+    records.push_back(readJsonFile(d / "run.json"));
     if (summaries.back().is_object())
       for (const auto& [k, v] : summaries.back().items())
         if (!v.is_object() && !v.is_array() &&

@@ -31,6 +31,7 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
     std::string ladder;
     std::vector<std::string> vary;
     bool no_variations = false;
+    std::string noise;
     std::string output;
     int parallel = 1;
     int threads = 0;
@@ -41,12 +42,15 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--ladder", args->ladder,
                   "key=v1,v2,... coarse to fine: the resolution ladder (default numerics.spacing: 2D 3, 1.5, "
                   "0.75, 0.375 um; 3D 3, 2, 1.5 um); 'none': no ladder");
+  cmd->add_option("--vary", args->vary,
+                  "key=v1,v2,...: each value is one run with that key alone changed (repeatable; default: "
+                  "every kernel, h/dx x0.75 and x1.25, c0 x0.5 and x2, CFL x0.5 and x2, both density "
+                  "formulations, both viscosities, heat and phase change off)");
   cmd->add_option(
-      "--vary", args->vary,
-      "key=v1,v2,...: each value is one run with that key alone changed (repeatable; default: "
-      "every kernel, h/dx x0.75 and x1.25, c0 x0.5 and x2, CFL x0.5 and x2, both density "
-      "formulations, both viscosities, heat and phase change off, and the impact speed x (1 +- 1e-6): the "
-      "noise floor)");
+      "--noise", args->noise,
+      "key=v1,v2,...: runs changed by far less than any case could mean, whose spread from the "
+      "baseline is the noise floor a choice must exceed (default: the impact speed x (1 +- 1e-6)); "
+      "'none': no noise runs");
   cmd->add_flag("--no-variations", args->no_variations, "the ladder alone");
   cmd->add_option("-o,--output", args->output, "study folder (default: out/<case name>-study)");
   cmd->add_option("-j,--parallel", args->parallel, "runs at a time (default 1)")->check(CLI::PositiveNumber);
@@ -68,12 +72,14 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
         b.smoothing_ratio = base.numerics.smoothing_ratio;
         b.sound_speed = base.numerics.sound_speed > 0 ? base.numerics.sound_speed : 10.0 * base.droplet.speed;
         b.cfl = base.time.cfl;
-        b.impact_speed = base.droplet.enabled ? base.droplet.speed : 0.0;
         plan.variations = defaultVariations(b);
       } else {
         for (const auto& v : args->vary) plan.variations.push_back(parseGridAxis(v));
       }
     }
+    if (args->noise != "none")
+      plan.noise = args->noise.empty() ? defaultNoise(base.droplet.enabled ? base.droplet.speed : 0.0)
+                                       : parseGridAxis(args->noise);
     std::vector<StudyRun> runs = planStudy(plan);
 
     // Every run's case read and validated before anything runs; identical ones merged.
@@ -107,6 +113,7 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
     record["ladder"] = {{"key", plan.ladder.key}, {"values", plan.ladder.values}};
     for (const auto& v : plan.variations)
       record["variations"].push_back({{"key", v.key}, {"values", v.values}});
+    record["noise"] = {{"key", plan.noise.key}, {"values", plan.noise.values}};
     for (const auto& r : runs)
       record["runs"].push_back({{"name", r.run.name},
                                 {"axis", r.axis},

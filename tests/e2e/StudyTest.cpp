@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,19 +14,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "E2eSupport.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kExe = SPLATSPH_EXE;
-const std::string kSource = SPLAT_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using splat::e2e::kExe;
+using splat::e2e::kSource;
+using splat::e2e::slurp;
 
 class Study : public ::testing::Test {
  protected:
@@ -60,7 +57,7 @@ TEST_F(Study, RunsTheLadderAndVariationsAndMeasuresTheirErrors) {
 
   const auto study = nlohmann::json::parse(slurp(dir_ / "s/study.json"));
   const auto& runs = study["runs"];
-  ASSERT_EQ(runs.size(), 6u);
+  ASSERT_EQ(runs.size(), 8u);  // baseline, 3 rungs, 2 CFL runs, 2 noise runs (the impact speed x (1 +- 1e-6))
   EXPECT_EQ(study["finest"], "spacing=2.5e-6");
   auto metric = [&](const std::string& folder, const char* key) {
     return nlohmann::json::parse(slurp(dir_ / "s" / folder / "metrics_summary.json"))[key].get<double>();
@@ -86,6 +83,15 @@ TEST_F(Study, RunsTheLadderAndVariationsAndMeasuresTheirErrors) {
       if (f.path().extension() == ".vtp") vtp += static_cast<double>(f.file_size());
     EXPECT_GT(r["disk_bytes"].get<double>(), vtp);
   }
+  // The noise floor is the largest |change| of a noise run's metric from the baseline's.
+  ASSERT_EQ(study["noise_runs"].get<long>(), 2);
+  EXPECT_EQ(runs[6]["name"], "speed=80.00008");
+  EXPECT_EQ(runs[7]["axis"], "noise");
+  const double floor_xi = std::max(
+      std::abs(metric("speed=80.00008", "flattening_ratio_max") - metric("baseline", "flattening_ratio_max")),
+      std::abs(metric("speed=79.99992", "flattening_ratio_max") -
+               metric("baseline", "flattening_ratio_max")));
+  EXPECT_DOUBLE_EQ(study["noise_floor"]["flattening_ratio_max"].get<double>(), floor_xi);
   EXPECT_EQ(runs[3]["same_as"], "baseline");
   EXPECT_EQ(runs[3]["spacing"].get<double>(), 2.5e-6);
   // A finer spacing costs more steps; the ladder's values are its rungs' metrics, coarse to fine.
@@ -97,7 +103,7 @@ TEST_F(Study, RunsTheLadderAndVariationsAndMeasuresTheirErrors) {
   EXPECT_EQ(c["spacings"], (nlohmann::json{5e-6, 3.5e-6, 2.5e-6}));
   // study.csv: a header and one row per run.
   const std::string csv = slurp(dir_ / "s/study.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
   EXPECT_NE(csv.find("\ncfl=0.125,time.cfl,0.125,,done,completed,"), std::string::npos) << csv;
 
   // --report: the same analysis, nothing run.

@@ -14,21 +14,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "E2eSupport.h"
 #include "PvdIndex.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kExe = SPLATSPH_EXE;
-const std::string kSource = SPLAT_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using splat::e2e::kExe;
+using splat::e2e::kSource;
+using splat::e2e::slurp;
 
 std::vector<std::vector<std::string>> csvRows(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;

@@ -4,6 +4,7 @@ add_executable(splat_unit_tests
   RunLoopTest.cpp
   SweepPlanTest.cpp
   StudyTest.cpp
+  QualityPresetTest.cpp
   RunPlotsTest.cpp
 )
 target_link_libraries(splat_unit_tests PRIVATE splat_app splat_core GTest::gtest GTest::gtest_main)

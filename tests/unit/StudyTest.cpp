@@ -132,9 +132,9 @@ TEST(StudyPlanTest, DefaultMatrixIsRelativeToTheCase) {
   EXPECT_EQ(values("numerics.sound_speed"), (std::vector<std::string>{"400", "1600"}));
   EXPECT_EQ(values("time.cfl"), (std::vector<std::string>{"0.125", "0.5"}));
   EXPECT_EQ(values("numerics.kernel").size(), 3u);
-  EXPECT_TRUE(values("droplet.speed").empty());  // no impact speed given: no perturbation runs
-  b.impact_speed = 80.0;
-  EXPECT_EQ(defaultVariations(b).back().values, (std::vector<std::string>{"80.00008", "79.99992"}));
+  EXPECT_TRUE(defaultNoise(0.0).key.empty());  // no impact speed: no noise runs
+  EXPECT_EQ(defaultNoise(80.0).key, "droplet.speed");
+  EXPECT_EQ(defaultNoise(80.0).values, (std::vector<std::string>{"80.00008", "79.99992"}));
   EXPECT_EQ(values("physics.heat"),
             (std::vector<std::string>{"none&physics.phase=none&physics.contact_freezing=particle"}));
 }
@@ -158,7 +158,8 @@ class StudyFolder : public ::testing::Test {
     std::ofstream(d / "metrics_summary.json")
         << "{\"flattening_ratio_final\": " << xi << ", \"flattening_ratio_max\": " << xi + 1
         << ", \"aspect_ratio_final\": null, \"ejected_mass_fraction\": " << ejected
-        << ", \"solidification_time\": null, \"splashed\": " << (splashed ? "true" : "false") << "}";
+        << ", \"solidification_time\": null, \"splat_solidification_time\": 5e-05, \"splashed\": "
+        << (splashed ? "true" : "false") << "}";
     std::ofstream(d / "metrics.csv")
         << "Time,FlatteningRatio,FrontHeightMean\n9e-06,1,1e-6\n1.00000001e-05,1," << layer
         << "\n1.1e-05,1,\n";
@@ -194,6 +195,7 @@ TEST_F(StudyFolder, ErrorsAgainstTheFinestRungAndTheExtrapolation) {
   EXPECT_NEAR(base["metrics"]["deposited_mass_fraction"].get<double>(), 0.75, 1e-12);
   EXPECT_NEAR(base["metrics"]["frozen_layer"].get<double>(), 2e-6, 1e-18);  // the 10 us frame, not 9 or 11
   EXPECT_TRUE(base["metrics"]["solidification_time"].is_null());
+  EXPECT_DOUBLE_EQ(base["metrics"]["splat_solidification_time"].get<double>(), 5e-5);
   EXPECT_DOUBLE_EQ(base["error_vs_finest"]["splashed"].get<double>(), 1.0);  // the finest does not splash
   EXPECT_DOUBLE_EQ(base["peak_memory_bytes"].get<double>(), 5e7);
   EXPECT_EQ(base["particles"].get<long>(), 15);
@@ -222,6 +224,48 @@ TEST_F(StudyFolder, ErrorsAgainstTheFinestRungAndTheExtrapolation) {
   EXPECT_EQ(row.rfind("baseline,baseline,,,done,finished,,10,,5e+07,", 0), 0u) << row;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);
   EXPECT_NE(studyTable(s).find("observed order 2.00, Richardson 8"), std::string::npos) << studyTable(s);
+}
+
+TEST_F(StudyFolder, NoiseFloorMarksWhatOneRunCannotResolve) {
+  StudyPlan p;
+  p.ladder = parseGridAxis("numerics.spacing=4e-6,2e-6,1e-6");
+  p.variations = {parseGridAxis("numerics.kernel=cubic_spline,wendland_c4")};
+  p.noise = parseGridAxis("droplet.speed=80.00008,79.99992");
+  std::vector<StudyRun> runs = planStudy(p);  // baseline, 3 rungs, 2 variations, 2 noise runs
+  ASSERT_EQ(runs.size(), 8u);
+  EXPECT_EQ(runs[6].axis, "noise");
+  mergeIdenticalRuns(runs, {"b", "r4", "b", "r1", "k1", "k2", "n1", "n2"});
+  // The ladder alone would give p = 2 (0, 6, 7.5); the noise runs move xi by up to 2 (> 1.5).
+  writeRun("baseline", 6.0, 0.25, 2e-6, true, 10.0);
+  writeRun(runs[1].run.name, 0.0, 0.5, 1e-6, true, 2.0);
+  writeRun(runs[3].run.name, 7.5, 0.2, 3e-6, true, 80.0);
+  writeRun(runs[4].run.name, 9.0, 0.25, 2e-6, true, 12.0);  // xi +3: beyond the noise
+  writeRun(runs[5].run.name, 7.0, 0.25, 2e-6, true, 12.0);  // xi +1: within it
+  writeRun(runs[6].run.name, 4.0, 0.30, 2.1e-6, true, 10.0);
+  writeRun(runs[7].run.name, 7.0, 0.25, 1.9e-6, true, 10.0);
+  StudyInput in;
+  in.dir = dir_;
+  in.runs = runs;
+  in.ladder_spacing = {0, 4e-6, 2e-6, 1e-6, 0, 0, 0, 0};
+  const nlohmann::json s = analyseStudy(in);
+  EXPECT_EQ(s["noise_runs"].get<long>(), 2);
+  EXPECT_DOUBLE_EQ(s["noise_floor"]["flattening_ratio_final"].get<double>(), 2.0);
+  EXPECT_NEAR(s["noise_floor"]["deposited_mass_fraction"].get<double>(), 0.05, 1e-12);
+  EXPECT_NEAR(s["noise_floor"]["frozen_layer"].get<double>(), 0.1e-6, 1e-15);
+  EXPECT_DOUBLE_EQ(s["noise_floor"]["splashed"].get<double>(), 0.0);
+  const auto& c = s["convergence"]["flattening_ratio_final"];
+  EXPECT_FALSE(c["clean"].get<bool>());
+  EXPECT_TRUE(c["extrapolated"].is_null());
+  EXPECT_NE(c["note"].get<std::string>().find("within the noise floor 2"), std::string::npos) << c["note"];
+  EXPECT_TRUE(s["runs"][4]["beyond_noise"]["flattening_ratio_final"].get<bool>());
+  EXPECT_FALSE(s["runs"][5]["beyond_noise"]["flattening_ratio_final"].get<bool>());
+  EXPECT_FALSE(s["runs"][0]["beyond_noise"]["flattening_ratio_final"].get<bool>());
+  EXPECT_NE(studyTable(s).find("noise floor (largest change of 2 noise runs): flattening_ratio_final 2"),
+            std::string::npos)
+      << studyTable(s);
+  // The noise's key cannot be varied too.
+  p.variations.push_back(parseGridAxis("droplet.speed=70"));
+  EXPECT_THROW(planStudy(p), CaseError);
 }
 
 }  // namespace

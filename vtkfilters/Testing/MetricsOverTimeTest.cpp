@@ -152,6 +152,24 @@ TEST(SplatMetrics, DepositLeavesOutParticlesMarkedEjected) {
   }
 }
 
+// A drop in flight over the substrate that the solver has not marked Ejected (it has not left the ejecta
+// box yet) is deposit but not splat: the splat's solidification does not wait for it to land (issue 13:
+// without the quiescent freeze the reference case's deposit stayed unsolid to 284 us for two mushy
+// particles 105 um up, over a splat solid at 94 us).
+TEST(SplatMetrics, SplatLeavesOutDropsInFlight) {
+  splat::metrics::FrameDroplets s;
+  s.info = frameInfo(3, dx, 20 * dx);
+  addBlock(s, {-8 * dx, -8 * dx, 0.5 * dx}, 17, 17, 1, 0.0, 0);  // solid splat on the substrate
+  const std::size_t splat = s.size();
+  addBlock(s, {40 * dx, -3 * dx, 40.5 * dx}, 7, 7, 1, 1.0, 2);  // a liquid drop 40 dx up
+  addBlock(s, {-8 * dx, -8 * dx, 1.5 * dx}, 1, 1, 1, 0.5, 1);   // one mushy particle on the splat
+  const vtkSmartPointer<vtkTable> t = metricsOf(s);
+  EXPECT_EQ(cell(t, "DepositParticles", 0), double(s.size()));
+  EXPECT_EQ(cell(t, "DepositUnsolidParticles", 0), double(s.size() - splat));
+  EXPECT_EQ(cell(t, "SplatParticles", 0), double(splat + 1));
+  EXPECT_EQ(cell(t, "SplatUnsolidParticles", 0), 1.0);  // the mushy one on the splat, not the drop
+}
+
 // The phase front is the deposit's: a solid-under-liquid drop 40 dx up, marked Ejected (frozen ejecta
 // in flight or parked at the ejecta box), must not lift the front height (issue 14, item 2: 84 um
 // over a 7 um deposit).

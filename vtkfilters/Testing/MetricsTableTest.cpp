@@ -58,6 +58,24 @@ TEST(MetricsTable, SummaryHasTheRequiredKeysAndValues) {
   EXPECT_TRUE(s["front_height_final"].is_null());
 }
 
+// A drop over the substrate, not ejecta and not on it, stays mushy after the splat froze: the deposit
+// solidifies when it does, the splat on the substrate when its own particles are solid.
+TEST(MetricsTable, SplatSolidificationTimeDoesNotWaitForDropsInFlight) {
+  std::vector<MetricsRow> rows{row(0.0, 10, 5, 0, 0.0, false), row(1e-5, 12, 0, 2, 0.0, false),
+                               row(2e-5, 12, 0, 2, 0.0, false), row(3e-5, 12, 0, 0, 0.0, false)};
+  for (auto& r : rows) r.splat = 18, r.splatUnsolid = r.depositUnsolid > 2 ? r.depositUnsolid - 2 : 0;
+  const nlohmann::json s = summarize(tableOf(rows));
+  EXPECT_DOUBLE_EQ(s["solidification_time"].get<double>(), 3e-5);
+  EXPECT_DOUBLE_EQ(s["splat_solidification_time"].get<double>(), 1e-5);
+  rows.back().splatUnsolid = 1;
+  for (auto& r : rows) r.splatUnsolid = std::max<std::size_t>(r.splatUnsolid, 1);
+  const nlohmann::json open = summarize(tableOf(rows));
+  EXPECT_TRUE(open["splat_solidification_time"].is_null());
+  EXPECT_NE(open["null_reasons"]["splat_solidification_time"].get<std::string>().find("1 of its 18"),
+            std::string::npos)
+      << open["null_reasons"];
+}
+
 TEST(MetricsTable, SolidificationTimeIsNullWhenLiquidRemains) {
   const nlohmann::json s =
       summarize(tableOf({row(0.0, 10, 5, 0, 0.0, false), row(1e-5, 12, 0, 1, 0.0, false)}));

@@ -47,6 +47,15 @@ nlohmann::json nullReasons(const MetricsTable& t, const nlohmann::json& s) {
                                     ? "nothing is deposited in the last frame"
                                     : "the deposit still has " + count(unsolid) + " of its " +
                                           count(deposit) + " particles liquid or mushy in the last frame");
+  if (std::find(t.names.begin(), t.names.end(), "SplatParticles") != t.names.end()) {
+    const double splat = t.at(last, "SplatParticles"), splat_unsolid = t.at(last, "SplatUnsolidParticles");
+    reason("splat_solidification_time",
+           splat <= 0 ? "no deposit cluster touches the substrate in the last frame"
+                      : "the splat still has " + count(splat_unsolid) + " of its " + count(splat) +
+                            " particles liquid or mushy in the last frame");
+  } else {
+    reason("splat_solidification_time", "the metrics table has no SplatParticles column");
+  }
   reason(
       "droplet_solidification_time",
       count(droplet_unsolid) + " droplet particles (ejecta included) are liquid or mushy in the last frame");
@@ -85,6 +94,9 @@ nlohmann::json summaryBasis() {
       {"solidification_time",
        "the deposit (droplet particles the solver did not mark Ejected; without that array, the clusters "
        "touching the substrate): first frame with none of them liquid or mushy"},
+      {"splat_solidification_time",
+       "the deposit's clusters touching the substrate (drops over it in flight left out): first frame with "
+       "none of them liquid or mushy"},
       {"droplet_solidification_time",
        "every droplet particle, ejecta included: first frame with none liquid or mushy"},
       {"solid_mass_fraction_final", "every droplet particle, ejecta included, last frame"},
@@ -137,13 +149,19 @@ nlohmann::json summarize(const MetricsTable& t) {
   // The splat (the deposit: clusters touching the substrate) solidifies when none of its particles
   // is mushy or liquid; the whole droplet only when the ejecta have frozen too, which without an
   // ambient gas may never be.
-  nlohmann::json splat_solid = nullptr, droplet_solid = nullptr;
+  nlohmann::json splat_solid = nullptr, droplet_solid = nullptr, on_substrate_solid = nullptr;
   for (std::size_t r = 0; r < n && splat_solid.is_null(); ++r)
     if (t.at(r, "DepositParticles") > 0.0 && t.at(r, "DepositUnsolidParticles") == 0.0)
       splat_solid = t.at(r, "Time");
+  // Tables from before the Splat columns have none: no value.
+  const bool has_splat = std::find(t.names.begin(), t.names.end(), "SplatParticles") != t.names.end();
+  for (std::size_t r = 0; has_splat && r < n && on_substrate_solid.is_null(); ++r)
+    if (t.at(r, "SplatParticles") > 0.0 && t.at(r, "SplatUnsolidParticles") == 0.0)
+      on_substrate_solid = t.at(r, "Time");
   for (std::size_t r = 0; r < n && droplet_solid.is_null(); ++r)
     if (t.at(r, "MushyParticles") + t.at(r, "LiquidParticles") == 0.0) droplet_solid = t.at(r, "Time");
   s["solidification_time"] = splat_solid;
+  s["splat_solidification_time"] = on_substrate_solid;
   s["droplet_solidification_time"] = droplet_solid;
   s["solid_mass_fraction_final"] = number(t.at(last, "SolidMassFraction"));
   s["front_height_final"] = number(t.at(last, "FrontHeightMean"));

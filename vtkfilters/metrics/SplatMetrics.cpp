@@ -43,10 +43,16 @@ MetricsRow computeMetrics(const FrameDroplets& set, const std::vector<int>& labe
   for (int k = 0; k < 3; ++k) row.centroid[k] = m > 0.0 ? c[k] / m : kNaN;
   row.phases = computePhaseFractions(set);
   const std::vector<char> deposit = depositMask(set, labels, row.fragments);
+  const auto& clusters = row.fragments.clusters;
   for (std::size_t i = 0; i < set.size(); ++i)
     if (deposit[i]) {
       ++row.deposit;
       if (set.phase[i] != 0) ++row.depositUnsolid;
+      const int l = labels[i];
+      if (l >= 0 && static_cast<std::size_t>(l) < clusters.size() && clusters[l].touchesSubstrate) {
+        ++row.splat;
+        if (set.phase[i] != 0) ++row.splatUnsolid;
+      }
     }
   row.front = front;
   row.spreadingSpeed = kNaN;
@@ -98,6 +104,8 @@ std::vector<std::pair<std::string, double>> metricsColumns(const MetricsRow& r) 
       {"MainTouchesSubstrate", r.fragments.mainTouchesSubstrate ? 1.0 : 0.0},
       {"DepositParticles", static_cast<double>(r.deposit)},
       {"DepositUnsolidParticles", static_cast<double>(r.depositUnsolid)},
+      {"SplatParticles", static_cast<double>(r.splat)},
+      {"SplatUnsolidParticles", static_cast<double>(r.splatUnsolid)},
       {"DropletMass", r.fragments.dropletMass},
   };
 }

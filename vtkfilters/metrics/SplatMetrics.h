@@ -31,6 +31,10 @@ struct MetricsRow {
   FragmentResult fragments;
   std::size_t deposit = 0;         ///< particles in clusters that touch the substrate (the deposit)
   std::size_t depositUnsolid = 0;  ///< ... of them mushy or liquid
+  /// The deposit's particles in clusters that touch the substrate (drops over the substrate the solver has
+  /// not marked Ejected, in flight or bouncing, are deposit but not splat), and those of them unsolid.
+  std::size_t splat = 0;
+  std::size_t splatUnsolid = 0;
 };
 
 /// The deposit, one flag per particle of `set`. With the solver's Ejected array: every droplet

@@ -21,20 +21,23 @@ double qualityPresetSpacing(const std::string& name, int dimension);
 /// The keys a preset sets, as --set would give them; empty for "custom" or an unknown name.
 std::vector<KeyOverride> qualityPresetKeys(const std::string& name, int dimension);
 
-/// What a 2D preset was measured to cost and miss on the reference case (one thread, to 10 us): the
-/// relative error of each metric against the finest run of the study (0.75 um, the `fine` preset
-/// itself, whose own error is not measured).
+/// What a 2D preset was measured to cost and miss on the reference case (one thread, to 10 us): each
+/// metric's relative error against the finest run of the study (0.75 um, the `fine` preset itself, whose
+/// own error is not measured), and one run's noise in it (the largest change two runs perturbed by 1e-6
+/// in the impact speed make, relative to the finest run's value).
 struct QualityMeasurement {
   double spacing = 0.0;
-  double wall_seconds = 0.0;  ///< one thread, the reference case to 10 us
+  double cpu_seconds = 0.0;  ///< one thread, the reference case to 10 us
   double peak_memory_bytes = 0.0;
   double disk_bytes = 0.0;
-  double error_xi_final = 0.0;  ///< relative, against the finest run
-  double error_xi_max = 0.0;
-  double error_deposited_mass = 0.0;
-  double error_frozen_layer = 0.0;  ///< the frozen-layer thickness at 10 us
-  bool reference = false;           ///< the finest run: its error is not measured
+  /// xi final, xi max, deposited mass fraction, frozen-layer thickness at 10 us.
+  double error[4] = {0, 0, 0, 0};
+  double noise[4] = {0, 0, 0, 0};
+  bool reference = false;  ///< the finest run: its error is not measured
 };
+/// The metrics of QualityMeasurement::error, as docs/accuracy-speed/presets.json names them.
+const char* const kQualityMetrics[4] = {"flattening_ratio_final", "flattening_ratio_max",
+                                        "deposited_mass_fraction", "frozen_layer"};
 /// The measurement of a 2D preset; nullptr for "custom" or a 3D case (not measured).
 const QualityMeasurement* qualityMeasurement(const std::string& name, int dimension);
 

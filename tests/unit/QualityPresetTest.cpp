@@ -1,0 +1,72 @@
+// The quality presets (case/QualityPreset.h): what `splatsph check` quotes for each is the committed
+// study's measurement (docs/accuracy-speed/presets.json, written by scripts/accuracy_speed_report.py):
+// a rerun of the study that moves a number makes this test name it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "CheckReport.h"
+#include "case/CaseReader.h"
+#include "case/QualityPreset.h"
+
+namespace splat {
+namespace {
+
+TEST(QualityPreset, QuotesTheCommittedStudy) {
+  std::ifstream in(std::string(SPLAT_SOURCE_DIR) + "/docs/accuracy-speed/presets.json");
+  ASSERT_TRUE(in) << "docs/accuracy-speed/presets.json is missing (bash scripts/accuracy_speed.sh writes it)";
+  const nlohmann::json j = nlohmann::json::parse(in);
+  int checked = 0;
+  for (const auto& p : j["presets"]) {
+    const std::string name = p["preset"];
+    const QualityMeasurement* m = qualityMeasurement(name, 2);
+    ASSERT_NE(m, nullptr) << name;
+    EXPECT_DOUBLE_EQ(m->spacing, p["spacing"].get<double>()) << name;
+    EXPECT_DOUBLE_EQ(qualityPresetSpacing(name, 2), m->spacing) << name;
+    // The quoted values are rounded to 3 significant digits.
+    auto near = [&](double quoted, double measured, const std::string& what) {
+      EXPECT_NEAR(quoted, measured, 5e-3 * std::abs(measured) + 1e-3) << name << ": " << what;
+    };
+    near(m->cpu_seconds, p["cpu_time_s"].get<double>(), "CPU time");
+    near(m->peak_memory_bytes, p["peak_memory_bytes"].get<double>(), "peak memory");
+    near(m->disk_bytes, p["disk_bytes"].get<double>(), "disk");
+    EXPECT_EQ(m->reference, p["run"] == j["finest"].get<std::string>() || name == "fine") << name;
+    for (int k = 0; k < 4; ++k) {
+      const auto& e = p["error_vs_finest"][kQualityMetrics[k]];
+      const auto& n = p["noise_floor_relative"][kQualityMetrics[k]];
+      ASSERT_FALSE(e.is_null()) << name << " " << kQualityMetrics[k];
+      near(m->error[k], e.get<double>(), std::string("error of ") + kQualityMetrics[k]);
+      if (!n.is_null()) near(m->noise[k], n.get<double>(), std::string("noise of ") + kQualityMetrics[k]);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+  EXPECT_EQ(qualityMeasurement("standard", 3), nullptr);  // 3D: not measured
+  EXPECT_EQ(qualityMeasurement("custom", 2), nullptr);
+}
+
+TEST(QualityPreset, CheckPrintsThePresetsMeasurementOrWhyItDoesNotApply) {
+  RunEstimate e;
+  std::ostringstream draft, overridden, three;
+  printCheckReport(draft, readCaseString("name = \"t\"\nquality = \"draft\"\n", "t.toml"), e, false);
+  EXPECT_NE(draft.str().find("quality               \"draft\": dx = 3 um; on the reference case"),
+            std::string::npos)
+      << draft.str();
+  EXPECT_NE(draft.str().find("xi final -60 % (55 %)"), std::string::npos) << draft.str();
+  printCheckReport(
+      overridden, readCaseString("name = \"t\"\nquality = \"draft\"\n[numerics]\nspacing = 2e-6\n", "t.toml"),
+      e, false);
+  EXPECT_NE(overridden.str().find("\"draft\" (dx = 3 um) is not used: the case sets numerics.spacing"),
+            std::string::npos)
+      << overridden.str();
+  printCheckReport(three, readCaseString("name = \"t\"\nquality = \"fine\"\ndimension = 3\n", "t.toml"), e,
+                   false);
+  EXPECT_NE(three.str().find("dx = 1.5 um (3D presets: error and cost not measured)"), std::string::npos)
+      << three.str();
+}
+
+}  // namespace
+}  // namespace splat
