@@ -104,6 +104,10 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
         fs::absolute(args->output.empty() ? fs::path("out") / (base.name + "-study") : fs::path(args->output))
             .lexically_normal()
             .string();
+    if (args->report && !fs::is_directory(dir))
+      throw CaseError(
+          "command line --report", 0, "",
+          "there is no study in '" + dir + "': run the study first (the same command without --report)");
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw OutputError("cannot create the study folder '" + dir + "': " + ec.message());

@@ -119,6 +119,9 @@ TEST_F(Study, RefusesABadChoiceBeforeAnythingRuns) {
   EXPECT_NE(err.find("study run kernel=gaussian"), std::string::npos) << err;
   EXPECT_NE(err.find("cubic_spline"), std::string::npos) << err;  // what is allowed
   EXPECT_FALSE(fs::exists(dir_ / "s"));
+  EXPECT_EQ(run("--ladder none --report -o nowhere", "c"), 2);
+  EXPECT_NE(slurp(dir_ / "c.err").find("there is no study in"), std::string::npos) << slurp(dir_ / "c.err");
+  EXPECT_FALSE(fs::exists(dir_ / "nowhere"));
   EXPECT_EQ(run("--ladder numerics.spacing=3e-6,2e-6 --vary numerics.spacing=1e-6 -o s", "b"), 2);
   EXPECT_NE(slurp(dir_ / "b.err").find("vary it with --ladder"), std::string::npos) << slurp(dir_ / "b.err");
 }
