@@ -2,6 +2,7 @@
 // harmonic mean of k, between two fluid slabs and between a fluid slab and a conducting substrate.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "ThermalScenes.h"
@@ -65,26 +66,33 @@ double slabError(double dx, bool substrate, double kTime, double* substrate_heat
 // At t = 10 us the diffusion length sqrt(alpha t) is only 1.6 dx at the default dx = 1.5 um: the
 // regime where the discretisation shows. (At 100 us the error is 0.02 % and no longer falls with dx:
 // the cubic spline's lattice error at fixed h/dx is a fixed fraction of alpha.)
+// Three resolutions (issue 13, item 3): the observed order log2(e(2dx)/e(dx)) of each halving.
 TEST(Conduction, TwoSlabsFollowErfSolutionAndConvergeLinearly) {
+  const double e0 = slabError(3e-6, false, 10e-6);
   const double e1 = slabError(1.5e-6, false, 10e-6);
   const double e2 = slabError(0.75e-6, false, 10e-6);
   const double e100 = slabError(1.5e-6, false, 100e-6);
   std::printf(
-      "two slabs: max error at 10 us %.3f %% (dx = 1.5 um), %.3f %% (0.75 um), ratio %.2f; at 100 us %.3f "
-      "%%\n",
-      100 * e1, 100 * e2, e1 / e2, 100 * e100);
+      "two slabs: max error at 10 us %.3f %% (dx = 3 um), %.3f %% (1.5 um), %.3f %% (0.75 um); observed "
+      "order %.2f, %.2f; at 100 us %.3f %%\n",
+      100 * e0, 100 * e1, 100 * e2, std::log2(e0 / e1), std::log2(e1 / e2), 100 * e100);
   EXPECT_LT(e100, 0.02);
   EXPECT_LT(e1, 0.02);
+  EXPECT_GE(e0 / e1, 2.0);
   EXPECT_GE(e1 / e2, 2.0);
 }
 
 TEST(Conduction, SlabOnConductingSubstrateUsesHarmonicMeanAndConservesHeat) {
   double Q = 0, loss = 0;
+  const double e0 = slabError(3e-6, true, 10e-6);
   const double e1 = slabError(1.5e-6, true, 10e-6, &Q, &loss);
   const double e2 = slabError(0.75e-6, true, 10e-6);
-  std::printf("slab on substrate: max error at 10 us %.3f %% (1.5 um), %.3f %% (0.75 um), ratio %.2f\n",
-              100 * e1, 100 * e2, e1 / e2);
+  std::printf(
+      "slab on substrate: max error at 10 us %.3f %% (3 um), %.3f %% (1.5 um), %.3f %% (0.75 um); observed "
+      "order %.2f, %.2f\n",
+      100 * e0, 100 * e1, 100 * e2, std::log2(e0 / e1), std::log2(e1 / e2));
   EXPECT_LT(e1, 0.02);
+  EXPECT_GE(e0 / e1, 2.0);
   EXPECT_GE(e1 / e2, 2.0);
   // the heat the fluid gained is what the substrate lost (Q < 0: heat flowed out of the substrate)
   EXPECT_GT(-loss, 0.0);
