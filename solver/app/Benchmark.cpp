@@ -46,6 +46,7 @@ BenchResult runOne(const Case& c, const std::string& scene, int threads, long st
   if (getloadavg(load, 1) == 1) r.load_average = load[0];
   const double pairs = sim->pairEvaluations() - pairs0;
   r.particle_steps_per_s = static_cast<double>(r.particles) * steps / wall;
+  r.fluid_particle_steps_per_s = static_cast<double>(r.fluid) * steps / wall;
   r.particle_steps_per_cpu_s = static_cast<double>(r.particles) * steps / cpu;
   r.pairs_per_s = pairs / wall;
   r.mean_neighbours = pairs / (static_cast<double>(r.fluid) * steps);
@@ -75,7 +76,8 @@ std::vector<BenchResult> runBenchmark(const BenchOptions& o, std::ostream& log) 
       const auto& r = out.back();
       log << "bench " << scene << ": " << r.particles << " particles, " << t << " thread(s), " << steps
           << " steps in " << std::fixed << std::setprecision(2) << r.wall_s << " s: " << std::setprecision(3)
-          << r.particle_steps_per_s / 1e6 << " M particle-steps/s\n"
+          << r.fluid_particle_steps_per_s / 1e6 << " M fluid particle-steps/s ("
+          << r.particle_steps_per_s / 1e6 << " M with the walls)\n"
           << std::defaultfloat;
     }
   }
@@ -84,16 +86,19 @@ std::vector<BenchResult> runBenchmark(const BenchOptions& o, std::ostream& log) 
 
 void printBenchTable(std::ostream& out, const std::vector<BenchResult>& r) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-5s %-12s %7s %9s %7s %8s %8s %11s %11s %9s %6s %9s %10s %5s\n", "scene",
-                "kernel", "threads", "particles", "steps", "wall[s]", "cpu[s]", "Mpart-st/s", "Mp-st/cpu-s",
-                "Mpairs/s", "nbrs", "rss[B/p]", "model[B/p]", "load");
+  std::snprintf(line, sizeof line, "%-5s %-12s %7s %9s %9s %7s %8s %8s %11s %11s %11s %9s %6s %9s %10s %5s\n",
+                "scene", "kernel", "threads", "fluid", "particles", "steps", "wall[s]", "cpu[s]",
+                "Mfluid-st/s", "Mpart-st/s", "Mp-st/cpu-s", "Mpairs/s", "nbrs", "rss[B/p]", "model[B/p]",
+                "load");
   out << line;
   for (const auto& x : r) {
-    std::snprintf(line, sizeof line,
-                  "%-5s %-12s %7d %9ld %7ld %8.2f %8.2f %11.3f %11.3f %9.2f %6.1f %9.0f %10.0f %5.1f\n",
-                  x.scene.c_str(), x.kernel.c_str(), x.threads, x.particles, x.steps, x.wall_s, x.cpu_s,
-                  x.particle_steps_per_s / 1e6, x.particle_steps_per_cpu_s / 1e6, x.pairs_per_s / 1e6,
-                  x.mean_neighbours, x.rss_growth_per_particle, x.model_bytes_per_particle, x.load_average);
+    std::snprintf(
+        line, sizeof line,
+        "%-5s %-12s %7d %9ld %9ld %7ld %8.2f %8.2f %11.3f %11.3f %11.3f %9.2f %6.1f %9.0f %10.0f %5.1f\n",
+        x.scene.c_str(), x.kernel.c_str(), x.threads, x.fluid, x.particles, x.steps, x.wall_s, x.cpu_s,
+        x.fluid_particle_steps_per_s / 1e6, x.particle_steps_per_s / 1e6, x.particle_steps_per_cpu_s / 1e6,
+        x.pairs_per_s / 1e6, x.mean_neighbours, x.rss_growth_per_particle, x.model_bytes_per_particle,
+        x.load_average);
     out << line;
   }
 }
@@ -112,6 +117,7 @@ std::string benchJson(const std::vector<BenchResult>& r) {
                  {"load_average", x.load_average},
                  {"particle_steps_per_cpu_second", x.particle_steps_per_cpu_s},
                  {"particle_steps_per_second", x.particle_steps_per_s},
+                 {"fluid_particle_steps_per_second", x.fluid_particle_steps_per_s},
                  {"pair_evaluations_per_second", x.pairs_per_s},
                  {"mean_neighbours", x.mean_neighbours},
                  {"peak_rss_bytes", x.peak_rss_bytes},

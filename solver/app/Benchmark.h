@@ -23,11 +23,12 @@ struct BenchResult {
   long fluid = 0;
   long steps = 0;
   double wall_s = 0.0;
-  double cpu_s = 0.0;                     ///< process user + system CPU time of the timed steps
-  double load_average = 0.0;              ///< 1-minute load average of the machine when the run ended
-  double particle_steps_per_s = 0.0;      ///< per wall second
-  double particle_steps_per_cpu_s = 0.0;  ///< per CPU second (robust on a loaded machine at 1 thread)
-  double pairs_per_s = 0.0;               ///< ordered neighbour pairs of fluid particles per second
+  double cpu_s = 0.0;                       ///< process user + system CPU time of the timed steps
+  double load_average = 0.0;                ///< 1-minute load average of the machine when the run ended
+  double particle_steps_per_s = 0.0;        ///< per wall second, fluid + wall particles
+  double fluid_particle_steps_per_s = 0.0;  ///< per wall second, fluid particles only (the comparable figure)
+  double particle_steps_per_cpu_s = 0.0;    ///< per CPU second (robust on a loaded machine at 1 thread)
+  double pairs_per_s = 0.0;                 ///< ordered neighbour pairs of fluid particles per second
   double mean_neighbours = 0.0;
   double peak_rss_bytes = 0.0;            ///< getrusage maxrss of the process after the run
   double rss_growth_per_particle = 0.0;   ///< (maxrss after - maxrss before building the scene) / particles

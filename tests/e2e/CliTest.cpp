@@ -98,6 +98,28 @@ TEST_F(Cli, OptionHelpAndRangesReadWell) {
   EXPECT_LT(bench.err.size(), 200u) << bench.err;  // not a 300-digit range
 }
 
+// The scenes of DualSPHysics' benchmark (issue 15): its fluid count and h, and the fluid rate beside the
+// total one, each from the steps and the wall time of the run.
+TEST_F(Cli, BenchOnDualSphysicsSceneReportsFluidParticleSteps) {
+  const auto r = run("bench --cases '" + kSource +
+                     "/cases/bench' --scene 2d --steps 20 --warmup 2 --threads 1 --json b.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir_ / "b.json"));
+  ASSERT_EQ(j.size(), 1u);
+  const auto& b = j[0];
+  EXPECT_EQ(b["fluid_particles"].get<long>(), 3200);  // DualSPHysics' 40 x 80
+  EXPECT_GT(b["particles"].get<long>(), 3200);
+  const double wall = b["wall_seconds"].get<double>();
+  EXPECT_NEAR(b["fluid_particle_steps_per_second"].get<double>(), 3200.0 * 20 / wall,
+              1e-6 * 3200 * 20 / wall);
+  EXPECT_NEAR(b["particle_steps_per_second"].get<double>(), b["particles"].get<double>() * 20 / wall,
+              1e-6 * b["particles"].get<double>() * 20 / wall);
+  // Wendland C2 at h = sqrt(2) dx: support 2.83 dx, about pi 2.83^2 = 25 neighbours in the bulk.
+  EXPECT_GT(b["mean_neighbours"].get<double>(), 18.0);
+  EXPECT_LT(b["mean_neighbours"].get<double>(), 26.0);
+  EXPECT_NE(r.out.find("Mfluid-st/s"), std::string::npos) << r.out;
+}
+
 // Without a wait policy of the user's, the solver runs with passive waiting (main.cpp); one the user
 // set is kept. run.json records the policy the run had.
 TEST_F(Cli, PassiveWaitingUnlessTheUserChoseAPolicy) {
