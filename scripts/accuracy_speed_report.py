@@ -282,8 +282,12 @@ def main():
     data = os.path.join(docs, "accuracy-speed")
     os.makedirs(images, exist_ok=True)
     os.makedirs(data, exist_ok=True)
-    for name, study in studies:
-        shutil.copyfile(os.path.join(study["_dir"], "study.json"), os.path.join(data, f"{name}.json"))
+    for name, study in studies:  # kept with the case's path relative to the source tree
+        kept = {k: v for k, v in study.items() if k != "_dir"}
+        kept["case"] = os.path.relpath(study["case"], ROOT)
+        with open(os.path.join(data, f"{name}.json"), "w") as f:
+            json.dump(kept, f, indent=2)
+            f.write("\n")
     out = []
     w = out.append
     w("# Accuracy against speed\n")
