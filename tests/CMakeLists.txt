@@ -29,4 +29,8 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME Reproduction.ReportTablesComeFromTheRuns
            COMMAND /usr/bin/python3 "${SPLAT_SOURCE_DIR}/tests/scripts/test_reproduction_report.py")
   set_tests_properties(Reproduction.ReportTablesComeFromTheRuns PROPERTIES LABELS unit TIMEOUT 120)
+  # scripts/accuracy_speed_report.py (docs/accuracy-speed.md) on the committed study.
+  add_test(NAME AccuracySpeed.ReportTablesComeFromTheStudy
+           COMMAND /usr/bin/python3 "${SPLAT_SOURCE_DIR}/tests/scripts/test_accuracy_speed_report.py")
+  set_tests_properties(AccuracySpeed.ReportTablesComeFromTheStudy PROPERTIES LABELS unit TIMEOUT 120)
 endif()
