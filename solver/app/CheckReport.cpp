@@ -92,18 +92,16 @@ void printQuality(std::ostream& os, const Case& c) {
     return;
   }
   line(os,
-       "quality               \"%s\": dx = %.3g um; on the reference case (45 deg, to 10 us) %.0f CPU s on "
-       "one "
-       "thread, %.0f MiB peak, %.0f MiB on disk (docs/accuracy-speed.md)",
+       "quality               \"%s\": dx = %.3g um; on the reference case (45 deg, to 10 us) "
+       "%.0f CPU s on one thread, %.0f MiB peak, %.0f MiB on disk (docs/accuracy-speed.md)",
        name.c_str(), dx * 1e6, m->cpu_seconds, m->peak_memory_bytes / 1048576.0, m->disk_bytes / 1048576.0);
   if (m->reference) {
     line(os, "                      the study's finest run: its own error is not measured");
     return;
   }
   line(os,
-       "                      measured error against dx = 0.75 um (one run's noise): xi final %+.0f %% (%.0f "
-       "%%), "
-       "xi max %+.0f %% (%.0f %%),",
+       "                      measured error against dx = 0.75 um (one run's noise): "
+       "xi final %+.0f %% (%.0f %%), xi max %+.0f %% (%.0f %%),",
        100 * m->error[0], 100 * m->noise[0], 100 * m->error[1], 100 * m->noise[1]);
   line(os,
        "                      deposited mass %+.0f %% (%.0f %%), frozen layer at 10 us %+.0f %% (%.0f %%)",

@@ -181,36 +181,43 @@ nlohmann::json analyseStudy(const StudyInput& in) {
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t i = 0; i < n; ++i) {
     const StudyRun& r = in.runs[i];
-    const fs::path d = fs::path(in.dir) / studyRunFolder(in.runs, i);
-    values[i] = readStudyMetrics(d.string(), in.layer_time);
-    const nlohmann::json rec = readJsonFile(d / "run.json");
     nlohmann::json j;
+    if (r.same_as >= 0) {  // the same case as an earlier run: that run's folder, read once
+      const auto s = static_cast<std::size_t>(r.same_as);
+      values[i] = values[s];
+      j = runs[s];
+    } else {
+      const fs::path d = fs::path(in.dir) / r.run.name;
+      values[i] = readStudyMetrics(d.string(), in.layer_time);
+      const nlohmann::json rec = readJsonFile(d / "run.json");
+      j["state"] = sweepRunStateName(sweepRunState(d.string()));
+      j["end"] = rec.is_object() && rec.contains("end") ? rec["end"] : nlohmann::json(nullptr);
+      const auto wall = rec.is_object() && rec.contains("wall_time_total_s")
+                            ? numberAt(rec, "wall_time_total_s")
+                            : numberAt(rec, "wall_time_s");
+      j["wall_time_s"] = optionalJson(wall);
+      j["cpu_time_s"] = optionalJson(numberAt(rec, "cpu_time_s"));
+      j["peak_memory_bytes"] = optionalJson(numberAt(rec, "peak_memory_bytes"));
+      j["disk_bytes"] = fs::exists(d) ? nlohmann::json(dirBytes(d)) : nlohmann::json(nullptr);
+      j["steps"] = rec.is_object() && rec.contains("steps") ? rec["steps"] : nlohmann::json(nullptr);
+      j["final_time"] = optionalJson(numberAt(rec, "final_time"));
+      j["threads"] = rec.is_object() && rec.contains("threads") ? rec["threads"] : nlohmann::json(nullptr);
+      if (rec.is_object() && rec.contains("particles") && rec["particles"].is_object())
+        j["particles"] = rec["particles"].value("fluid", 0L) + rec["particles"].value("wall", 0L);
+      else
+        j["particles"] = nullptr;
+      for (std::size_t m = 0; m < nm; ++m)
+        j["metrics"][metrics[m].key] = metrics[m].boolean && values[i][m]
+                                           ? nlohmann::json(*values[i][m] > 0.5)
+                                           : optionalJson(values[i][m]);
+    }
     j["name"] = r.run.name;
     j["folder"] = studyRunFolder(in.runs, i);
     j["axis"] = r.axis;
     j["value"] = r.value;
     j["same_as"] = r.same_as >= 0 ? nlohmann::json(in.runs[static_cast<std::size_t>(r.same_as)].run.name)
                                   : nlohmann::json(nullptr);
-    j["state"] = sweepRunStateName(sweepRunState(d.string()));
-    j["end"] = rec.is_object() && rec.contains("end") ? rec["end"] : nlohmann::json(nullptr);
-    const auto wall = rec.is_object() && rec.contains("wall_time_total_s")
-                          ? numberAt(rec, "wall_time_total_s")
-                          : numberAt(rec, "wall_time_s");
-    j["wall_time_s"] = optionalJson(wall);
-    j["cpu_time_s"] = optionalJson(numberAt(rec, "cpu_time_s"));
-    j["peak_memory_bytes"] = optionalJson(numberAt(rec, "peak_memory_bytes"));
-    j["disk_bytes"] = fs::exists(d) ? nlohmann::json(dirBytes(d)) : nlohmann::json(nullptr);
-    j["steps"] = rec.is_object() && rec.contains("steps") ? rec["steps"] : nlohmann::json(nullptr);
-    j["final_time"] = optionalJson(numberAt(rec, "final_time"));
-    j["threads"] = rec.is_object() && rec.contains("threads") ? rec["threads"] : nlohmann::json(nullptr);
-    if (rec.is_object() && rec.contains("particles") && rec["particles"].is_object())
-      j["particles"] = rec["particles"].value("fluid", 0L) + rec["particles"].value("wall", 0L);
-    else
-      j["particles"] = nullptr;
     j["spacing"] = in.ladder_spacing[i] > 0 ? nlohmann::json(in.ladder_spacing[i]) : nlohmann::json(nullptr);
-    for (std::size_t m = 0; m < nm; ++m)
-      j["metrics"][metrics[m].key] = metrics[m].boolean && values[i][m] ? nlohmann::json(*values[i][m] > 0.5)
-                                                                        : optionalJson(values[i][m]);
     runs.push_back(j);
   }
 
@@ -319,13 +326,7 @@ std::string studyCsv(const nlohmann::json& study) {
     o << r["name"].get<std::string>();
     for (const char* k : {"axis", "value", "same_as", "state", "end", "spacing", "wall_time_s", "cpu_time_s",
                           "peak_memory_bytes", "disk_bytes", "steps", "particles", "final_time"}) {
-      std::string c = cell(r[k]);
-      if (c.find_first_of(",\"") != std::string::npos) {
-        std::string q = "\"";
-        for (char ch : c) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-        c = q + "\"";
-      }
-      o << "," << c;
+      o << "," << csvCell(cell(r[k]));
     }
     for (const char* part : {"metrics", "error_vs_finest", "error_vs_extrapolated"})
       for (const auto& m : studyMetrics()) o << "," << cell(r[part][m.key]);

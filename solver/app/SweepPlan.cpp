@@ -69,13 +69,6 @@ bool isOver(const std::string& end) {
   return end == "completed" || end == "finished" || end == "unstable" || end == "step_limit";
 }
 
-std::string csvCell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
 std::string jsonCell(const nlohmann::json& v) {
   if (v.is_null()) return "";
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
@@ -179,6 +172,13 @@ const char* sweepRunStateName(SweepRunState s) {
       return "done";
   }
   return "?";
+}
+
+std::string csvCell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
 }
 
 std::string shellQuote(const std::string& s) {

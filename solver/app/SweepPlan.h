@@ -43,6 +43,9 @@ const char* sweepRunStateName(SweepRunState s);
 /// How a finished run ended ("completed", "finished", "unstable", ...), from its run.json; "" if none.
 std::string runEnd(const std::string& run_dir);
 
+/// A CSV cell: as it is, or quoted (with its quotes doubled) when it holds a comma, a quote or a newline.
+std::string csvCell(const std::string& s);
+
 /// Single-quotes an argument for a POSIX shell.
 std::string shellQuote(const std::string& s);
 
