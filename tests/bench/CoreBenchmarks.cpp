@@ -127,6 +127,37 @@ void BM_Momentum(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_Momentum, 2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_Momentum, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// A switched-off momentum term costs nothing: the dam break turns on the pressure, the artificial
+// viscosity and the always-on wall repulsion, a set compiled on its own (CompiledTermSets); range(0)
+// = 0 runs the flagged pass instead, which reads the five other terms' flags per pair. Both give the
+// same accelerations bit for bit (MomentumTermTest.cpp).
+template <int D>
+void BM_MomentumTerms(benchmark::State& state) {
+  DamBreakParts<D> d;
+  const TaitEos eos(d.c.material.density, d.c.numerics.sound_speed, 7.0, 0.0);
+  VecD<D> gravity = VecD<D>::Zero();
+  gravity[D - 1] = -9.81;
+  const AdamiWalls<D, WendlandC2<D>> walls(d.c, gravity);
+  MomentumEquation<D, WendlandC2<D>> momentum;
+  momentum.configure(d.c, eos, d.kernel, gravity);
+  if (!momentum.compiled()) {
+    state.SkipWithError("the dam break's momentum terms are not a compiled set");
+    return;
+  }
+  const PairLoop<D> loop(d.ps, d.search);
+  walls.extrapolate(d.ps, loop, d.kernel, eos);
+  const MomentumInputs<D> in{d.ps, nullptr};
+  for (auto _ : state) {
+    if (state.range(0) == 0)
+      momentum.evaluateFlagged(d.ps, loop, d.kernel, in);
+    else
+      momentum.evaluate(d.ps, loop, d.kernel, in);
+  }
+  d.counters(state);
+}
+BENCHMARK_TEMPLATE(BM_MomentumTerms, 2)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_MomentumTerms, 3)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // A whole kick-drift-kick step as `splatsph run` takes it (continuity + delta-SPH, walls, checks).
 template <int D>
 void BM_Step(benchmark::State& state) {

@@ -11,6 +11,7 @@ splat_gtest(splat_core_tests LABEL unit SOURCES
   ConnectedClustersTest.cpp
   ImpactMetricsTest.cpp
 )
+target_compile_definitions(splat_core_tests PRIVATE SPLAT_SOURCE_DIR="${SPLAT_SOURCE_DIR}")
 
 # One thread (so no thread waits at a barrier): the validation scenes are small (0.7k-4k particles),
 # so with two threads on a shared 2-core machine (or under ctest -j) barriers dominate: the dam break

@@ -3,9 +3,12 @@
 // outside the core joins the same single pass by its place in the term list.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
+#include <string>
 
 #include "PhysicsScenes.h"
+#include "case/CaseReader.h"
 #include "kernel/WendlandC2.h"
 #include "physics/PairLoop.h"
 #include "physics/hydro/MomentumEquation.h"
@@ -164,6 +167,67 @@ TEST(MomentumTerms, ATermAddedToTheListJoinsThePassAndAddsExactlyItsSum) {
   }
   EXPECT_GT(scale, 1.0);
   EXPECT_LT(worst, 1e-12 * std::max(scale, total));  // the extra term re-associates the others' sums
+}
+
+// The term sets compiled without flags (CompiledTermSets) give the flagged pass's accelerations bit
+// for bit: the same terms, summed in the same order.
+TEST(MomentumTerms, TheCompiledTermSetsGiveTheFlaggedPassBitForBit) {
+  struct Choice {
+    const char* name;
+    ViscosityModel viscosity;
+    double alpha;
+    WallCondition wall;
+  };
+  const Choice choices[] = {{"dam break", ViscosityModel::None, 0.1, WallCondition::FreeSlip},
+                            {"coherent film", ViscosityModel::Morris, 0.0, WallCondition::NoSlip},
+                            {"study numerics", ViscosityModel::NewtonianStress, 0.0, WallCondition::NoSlip}};
+  for (const Choice& ch : choices) {
+    Cloud s;
+    s.c.numerics.viscosity = ch.viscosity;
+    s.c.numerics.artificial_viscosity_alpha = ch.alpha;
+    s.c.substrate.condition = ch.wall;
+    MomentumEquation<2, K> momentum;
+    momentum.configure(s.c, s.eos, s.kernel, VecD<2>(0.0, -9.81));
+    EXPECT_TRUE(momentum.compiled()) << ch.name;
+    const PairLoop<2> loop(s.ps, s.search);
+    std::vector<MatD<2>> tau(s.ps.size());
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (auto& t : tau) t << u(rng), u(rng), u(rng), u(rng);
+    const MomentumInputs<2> in{s.ps, &tau};
+    momentum.evaluateFlagged(s.ps, loop, s.kernel, in);
+    const std::vector<VecD<2>> flagged = s.ps.a;
+    for (auto& a : s.ps.a) a.setZero();
+    momentum.evaluate(s.ps, loop, s.kernel, in);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      EXPECT_EQ(s.ps.a[i], flagged[i]) << ch.name << ", particle " << i;
+      largest = std::max(largest, flagged[i].norm());
+    }
+    EXPECT_GT(largest, 1.0) << ch.name << ": the cloud must have forces";
+  }
+  Cloud s;  // a combination no shipped case uses: the flagged pass
+  s.c.numerics.artificial_stress = 0.2;
+  MomentumEquation<2, K> other;
+  other.configure(s.c, s.eos, s.kernel, VecD<2>::Zero());
+  EXPECT_FALSE(other.compiled());
+}
+
+// Every shipped case runs a compiled term set (docs/performance.md, "A term that is off").
+TEST(MomentumTerms, EveryShippedCaseRunsACompiledTermSet) {
+  namespace fs = std::filesystem;
+  int cases = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(SPLAT_SOURCE_DIR) / "cases")) {
+    const std::string dir = e.path().parent_path().filename().string();
+    if (e.path().extension() != ".toml" || dir == "materials" || dir == "calibration") continue;  // not cases
+    const Case c = readCase(e.path().string());
+    MomentumEquation<2, K> momentum;
+    momentum.configure(c, TaitEos(c.material.density, 100.0, 7.0, 0.0), K(c.smoothingLength()),
+                       VecD<2>::Zero());
+    EXPECT_TRUE(momentum.compiled()) << e.path().string();
+    ++cases;
+  }
+  EXPECT_GE(cases, 10);
 }
 
 }  // namespace

@@ -99,5 +99,52 @@ TEST(Conduction, SlabOnConductingSubstrateUsesHarmonicMeanAndConservesHeat) {
   EXPECT_NEAR(Q, loss, 1e-9 * std::abs(loss));
 }
 
+// numerics.skip_idle on a conducting substrate: a wall particle whose neighbours are all walls at its
+// own temperature is not updated (EnergyEquation::quiet). Its rate would be exactly 0, so the run is
+// the same bit for bit; here a hot block at rest on a 240 um substrate, where after 5 us most of the
+// substrate has not been reached (its T has not moved by one rounding unit).
+TEST(Conduction, QuietSubstrateParticlesAreSkippedWithoutChangingTheResult) {
+  const double dx = 1.5e-6;
+  auto run = [&](bool skip, long* steps) {
+    Case c = heatOnlyCase(dx);
+    FluidBox hot;
+    hot.min = {-6e-6, 0, 0};
+    hot.max = {6e-6, 0, 6e-6};
+    hot.temperature = 3000.0;
+    c.fluid_boxes.push_back(hot);
+    c.substrate.enabled = true;
+    c.substrate.thermal = SubstrateThermal::Conducting;
+    c.substrate.temperature = 500.0;
+    c.substrate.length = 240e-6;
+    c.substrate.thickness = 15e-6;
+    c.numerics.skip_idle = skip;
+    const CubicSpline<2> k(c.smoothingLength());
+    Scene<2> scene = buildScene<2>(
+        c, [&](double r) { return k.W(r); }, k.support());
+    for (std::size_t i = 0; i < scene.particles.fluidCount(); ++i) scene.particles.frozen[i] = 1;
+    Solver2 sim(c, std::move(scene));
+    runTo(sim, 5e-6);
+    *steps = sim.stepCount();
+    const auto& ps = sim.particles();
+    return std::make_pair(ps.fields.values(ps.fields.find("Temperature")), ps.fluidCount());
+  };
+  long steps_skip = 0, steps_full = 0;
+  const auto [a, nf] = run(true, &steps_skip);
+  const auto b = run(false, &steps_full).first;
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(steps_skip, steps_full);
+  std::size_t same = 0, walls = a.size() - nf, warmed = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    same += a[i] == b[i];
+    if (i >= nf) warmed += a[i] != a[nf] || a[i] != 500.0;
+  }
+  std::printf(
+      "quiet substrate: %zu of %zu wall particles warmed after %ld steps; %zu of %zu temperatures equal\n",
+      warmed, walls, steps_skip, same, a.size());
+  EXPECT_EQ(same, a.size()) << "the skipped walls' rate is exactly 0: the run must not change";
+  EXPECT_GT(warmed, 20u) << "the heat must have entered the substrate";
+  EXPECT_LT(warmed, walls / 2) << "most of the substrate must still be quiet, or nothing was skipped";
+}
+
 }  // namespace
 }  // namespace splat::thermal

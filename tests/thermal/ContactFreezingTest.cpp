@@ -39,7 +39,7 @@ struct FrontRun {
   double frozen_p = 0.0;         ///< worst max|p| of the frozen particles / max|p| of the moving ones
 };
 
-FrontRun frontRun(Case c, bool hold, double speed) {
+FrontRun frontRun(Case c, bool hold, double speed, int samples = 3) {
   FluidBox col;
   col.min = {-0.5 * kWidth, 0, 0};
   col.max = {0.5 * kWidth, 0, kHeight};
@@ -63,7 +63,7 @@ FrontRun frontRun(Case c, bool hold, double speed) {
     const double E0 = sim.diagnostics().total_energy;
     FrontRun r;
     const double times[3] = {1e-6, 3e-6, 10e-6};
-    for (int n = 0; n < 3; ++n) {
+    for (int n = 0; n < samples; ++n) {
       runTo(sim, times[n]);
       const auto& f = ps.fields.values(ps.fields.find("LiquidFraction"));
       double solid = 0.0, solid_mass = 0.0, flux = 0.0;
@@ -119,6 +119,23 @@ TEST(ContactFreezing, SlidingLayerFollowsNeumannWithParticleClosure) {
   EXPECT_LE(r.frozen_p, 1.0 + 1e-12)
       << "solid_pressure = extrapolated: a frozen particle's p is a mean of the liquid's";
   EXPECT_LT(r.budget, 0.01);
+}
+
+// numerics.skip_idle (the default) leaves the frozen particles out of the momentum and density
+// loops: their acceleration is never used and their density is the wall extrapolation's. Only the
+// shift's particle volumes V_j = m_j / rho_j of frozen neighbours can tell (the density a frozen
+// particle would have integrated for one step before the extrapolation replaces it), so the front
+// must agree with the full computation to a fraction of a percent. Measured 2026-12-18: the same
+// front (1.216 and 2.040 um at 1 and 3 us) and moving solid (0.060, 0.002) to all printed digits.
+TEST(ContactFreezing, FrozenParticlesLeaveTheLoopsWithoutMovingTheFront) {
+  Case skip = slidingCase(ContactFreezing::Skin), full = skip;
+  full.numerics.skip_idle = false;
+  const FrontRun a = frontRun(skip, false, kSpeed, 2), b = frontRun(full, false, kSpeed, 2);
+  for (int n = 0; n < 2; ++n) {
+    EXPECT_GT(a.s[n], 0.5 * a.exact[n]) << "sample " << n << ": there must be frozen particles to skip";
+    EXPECT_NEAR(a.s[n] / b.s[n], 1.0, 0.002) << "sample " << n;
+    EXPECT_NEAR(a.moving[n], b.moving[n], 0.01) << "sample " << n;
+  }
 }
 
 TEST(ContactFreezing, SlidingLayerFollowsNeumannWithSkinThatStays) {

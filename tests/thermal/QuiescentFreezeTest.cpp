@@ -2,7 +2,11 @@
 // cost: once the splat has stopped moving, only heat moves, at the thermal step. It must not move the
 // solidification time (issue 13, item 5). A small 2D splat: a 20 um YSZ droplet at 3000 K and 10 m/s,
 // normal onto a 2800 K substrate (slow freezing, so the splat is at rest long before it is solid), the
-// reference case's numerics at dx = 2 um, run to complete solidification with and without the freeze.
+// reference case's numerics at dx = 1 um (314 particles), run to complete solidification with and
+// without the freeze. At dx = 2 um (80 particles) the full run's end is that of its last 2-6 liquid
+// particles, which a detail of the wall pressure beside frozen particles moved by 10 % (104.8 against
+// 116.5 us, 2026-12-18: the frozen particles' pressure extrapolated before or after the walls'); at 1 um
+// the same change moves it by 0.1 %.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,7 +30,7 @@ Solidification solidify(bool freeze_quiescent) {
       root + "/cases/ysz-2d-45deg.toml",
       {numberOverride("droplet.diameter", 20e-6), numberOverride("droplet.speed", 10.0),
        numberOverride("droplet.impact_angle", 0.0), numberOverride("substrate.temperature", 2800.0),
-       numberOverride("substrate.length", 200e-6), numberOverride("numerics.spacing", 2e-6),
+       numberOverride("substrate.length", 200e-6), numberOverride("numerics.spacing", 1e-6),
        // c0 = 10 V = 100 m/s: the case's tension limit scaled with c0^2 (rho >= 0.995 rho0 as at 800 m/s)
        numberOverride("numerics.cavitation_pressure", 2e7 * (100.0 / 800.0) * (100.0 / 800.0)),
        numberOverride("time.end", 1e-3),
@@ -51,12 +55,11 @@ TEST(QuiescentFreeze, ConductionOnlyContinuationKeepsTheSolidificationTime) {
   EXPECT_EQ(full.thermal_steps, 0);
   EXPECT_GT(frozen.thermal_steps, 0);
   EXPECT_LT(frozen.steps, full.steps / 2);
-  // The same solidification time within 7 %. Measured 2026-12-17: 120.2 us in 12,161 steps without the
-  // freeze, 125.9 us in 1,734 steps with it (+4.7 %; 126.0 us at a 4x finer thermal step, so the
-  // difference is the freeze, not the step): at the freeze (rms speed < 2 % of V for 2 us, here after
-  // about 16 us: 1,690 CFL steps of about 9.5 ns) the splat still creeps outwards and thins, which the full
-  // run lets it do.
-  EXPECT_NEAR(frozen.time / full.time, 1.0, 0.07);
+  // The same solidification time within 5 %. Measured 2026-12-18 (this test, two threads): 183.9 us in
+  // 36,964 steps without the freeze, 180.0 us in 3,636 steps with it (270 thermal-limited): -2.1 %. (`splatsph
+  // run` on one thread: 181.0 and 178.0 us; the code before that day: 181.2 and 178.0 us.) At the freeze
+  // (rms speed < 2 % of V for 2 us) the splat still creeps at up to ~0.3 m/s, which the full run lets it do.
+  EXPECT_NEAR(frozen.time / full.time, 1.0, 0.05);
 }
 
 }  // namespace

@@ -233,6 +233,14 @@ Schema<Case> makeCaseSchema() {
       "neighbour-search cells per kernel support along each axis (speed only: neighbour lists are in "
       "canonical order, so results do not depend on it)",
       1, 4);
+  s.boolean(
+      "numerics.skip_idle", [](C& c) -> bool& { return c.numerics.skip_idle; },
+      "skip work whose result is known: frozen fluid particles (solid acting as wall) leave the momentum "
+      "loop, and with physics.solid_pressure = \"extrapolated\" the density loop (their acceleration is "
+      "never used, their density is the wall extrapolation's); a conducting substrate's particles farther "
+      "than a kernel support from every fluid particle and every wall particle whose temperature has "
+      "changed are not updated (their rate is exactly 0). false: compute both, to measure the shortcuts "
+      "(docs/performance.md, \"Only what the scene requires\")");
 
   // time
   s.number(

@@ -118,9 +118,10 @@ void SphSolver<D, K>::evaluate(double half_dt) {
   for (auto& m : models_) m->afterForces(ctx);
   const long nf = static_cast<long>(ps_.fluidCount());
   pair_evaluations_ += search_.pairCount(0, nf);
-  // Maxima for the next dt and a blow-up check.
+  // Maxima for the next dt and a blow-up check; a frozen particle's acceleration moves nothing.
   const auto m = maxesOverParticles<3>(0, nf, [&](std::size_t i) {
-    return std::array<double, 3>{ps_.v[i].squaredNorm(), ps_.a[i].squaredNorm(), ps_.mu[i]};
+    return std::array<double, 3>{ps_.v[i].squaredNorm(), ps_.frozen[i] ? 0.0 : ps_.a[i].squaredNorm(),
+                                 ps_.mu[i]};
   });
   max_speed_ = std::sqrt(m[0]);
   max_accel_ = std::sqrt(m[1]);

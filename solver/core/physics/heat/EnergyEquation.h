@@ -49,7 +49,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
         ah_beta_(c.physics.artificial_heat_beta),
         coef_(c.time.thermal_coefficient),
         dx_(c.numerics.spacing),
-        substrate_plane_(c.substrate.enabled && c.wall_boxes.empty()) {}
+        substrate_plane_(c.substrate.enabled && c.wall_boxes.empty()),
+        skip_quiet_walls_(c.numerics.skip_idle && conducting_) {}
 
   std::string name() const override {
     return heat_ == HeatModel::ArtificialHeat ? "heat/artificial_heat" : "heat/conduction";
@@ -203,6 +204,10 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     loop.forEach(0, last, [&](std::size_t i) {
       const bool iwall = loop.isWall(i);
       const Vec xi = ps.x[i];
+      if (iwall && skip_quiet_walls_ && quiet(loop, T, i)) {
+        du[i] = 0.0;
+        return;
+      }
       // Thermal properties of i: fluid (rule, k(f)) or conducting substrate.
       const double rhoi = iwall ? sub_.density : ps.rho[i];
       const double ki = iwall ? sub_.conductivity : conductivityAt(mat_, fl[i]);
@@ -279,6 +284,15 @@ class EnergyEquation final : public PhysicsModel<D, K> {
     });
   }
 
+  /// A conducting wall particle whose neighbours are all walls at its own temperature (numerics.skip_idle):
+  /// every pair's T_i - T_j is 0, so its rate is exactly 0 (the substrate away from the splat, before
+  /// the heat reaches it). One pass over its neighbour indices, no pair geometry.
+  static bool quiet(const PairLoop<D>& loop, const std::vector<double>& T, std::size_t w) {
+    bool still = true;
+    loop.forEachNeighbourIndex(w, [&](std::uint32_t j) { still = still && loop.isWall(j) && T[j] == T[w]; });
+    return still;
+  }
+
   Material mat_;
   HeatModel heat_;
   EnthalpyRule rule_;
@@ -287,7 +301,8 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   bool viscous_heating_;
   bool no_slip_;  ///< walls apply a viscous traction (and its heating)
   double ah_alpha_, ah_beta_, coef_, dx_;
-  bool substrate_plane_;  ///< every wall particle is substrate below z = 0 (interface-aware pairs)
+  bool substrate_plane_;   ///< every wall particle is substrate below z = 0 (interface-aware pairs)
+  bool skip_quiet_walls_;  ///< numerics.skip_idle on a conducting substrate
   double rho0_ = 1.0;
   ThermalFields f_;
   std::vector<Vec> vend_;  ///< fluid velocities at the end of the step (work terms)

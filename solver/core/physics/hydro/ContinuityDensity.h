@@ -39,13 +39,15 @@ class ContinuityDensity final : public DensityFormulation<D, K> {
   void beforeDrift(ParticleSet<D>& ps, double dt) override {
     const auto& ra = ps.fields.values(rate_a_);
     const auto& rd = ps.fields.values(diffusion_);
-    forEachParticle(0, static_cast<long>(ps.fluidCount()),
-                    [&](std::size_t i) { ps.rho[i] += 0.5 * dt * (ps.drho[i] + rd[i] + 0.5 * dt * ra[i]); });
+    forEachParticle(0, static_cast<long>(ps.fluidCount()), [&](std::size_t i) {
+      if (!this->skipped(ps, i)) ps.rho[i] += 0.5 * dt * (ps.drho[i] + rd[i] + 0.5 * dt * ra[i]);
+    });
   }
 
   void afterSearch(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, double half_dt) override {
     if (!(half_dt > 0.0)) return;
     loop.forEachFluid([&](std::size_t i) {
+      if (this->skipped(ps, i)) return;
       const Vec vi = ps.v[i];
       double rv = 0.0;
       loop.forEachNeighbour(i, [&](const Pair<D>& p) {
@@ -63,6 +65,10 @@ class ContinuityDensity final : public DensityFormulation<D, K> {
     auto& rd = ps.fields.values(diffusion_);
     auto acc = [&](std::size_t j) { return loop.isWall(j) || ps.frozen[j] ? Vec(Vec::Zero()) : ps.a[j]; };
     loop.forEachFluid([&](std::size_t i) {
+      if (this->skipped(ps, i)) {  // at rest, and its density is the wall extrapolation's
+        ps.drho[i] = ra[i] = rd[i] = 0.0;
+        return;
+      }
       const Vec vi = ps.v[i], ai = acc(i);
       const double rhoi = ps.rho[i];
       double rv = 0.0, rav = 0.0, rdv = 0.0;

@@ -31,6 +31,16 @@ class DensityFormulation {
   }
   /// At the end of a step (x, v, a of step n+1 known): what the next step needs.
   virtual void afterStep(ParticleSet<D>&, const PairLoop<D>&, const K&, const TaitEos&) {}
+
+  /// Frozen particles take the wall pressure and its density (AdamiWalls::extrapolateFrozen) and
+  /// numerics.skip_idle: their own density is never read, so the formulation does not compute it.
+  void skipFrozen(bool on) { skip_idle_ = on; }
+
+ protected:
+  bool skipped(const ParticleSet<D>& ps, std::size_t i) const { return skip_idle_ && ps.frozen[i]; }
+
+ private:
+  bool skip_idle_ = false;
 };
 
 }  // namespace splat

@@ -21,13 +21,13 @@ namespace splat {
 
 template <int D, class K>
 std::unique_ptr<DensityFormulation<D, K>> makeDensityFormulation(const Case& c) {
-  switch (c.numerics.density) {
-    case DensityModel::Summation:
-      return std::make_unique<SummationDensity<D, K>>();
-    case DensityModel::Continuity:
-      return std::make_unique<ContinuityDensity<D, K>>(c);
-  }
-  return std::make_unique<SummationDensity<D, K>>();
+  std::unique_ptr<DensityFormulation<D, K>> f;
+  if (c.numerics.density == DensityModel::Continuity)
+    f = std::make_unique<ContinuityDensity<D, K>>(c);
+  else
+    f = std::make_unique<SummationDensity<D, K>>();
+  f->skipFrozen(c.numerics.skip_idle && c.physics.solid_pressure == SolidPressure::Extrapolated);
+  return f;
 }
 
 template <int D, class K>
@@ -59,8 +59,10 @@ class Hydrodynamics {
   }
   /// Walls, stress and momentum: ps.a of every fluid particle (the models add theirs after).
   void forces(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, const TaitEos& eos) {
-    walls_.extrapolate(ps, loop, kernel, eos);
+    // Frozen particles first: the walls beside them then read the wall pressure a frozen particle
+    // has this step (numerics.skip_idle does not compute the density it would otherwise carry).
     if (frozen_as_wall_) walls_.extrapolateFrozen(ps, loop, kernel, eos);
+    walls_.extrapolate(ps, loop, kernel, eos);
     if (stress_) newtonianStress(ps, loop, kernel, tau_);
     momentum_.evaluate(ps, loop, kernel, MomentumInputs<D>{ps, stress()});
   }

@@ -17,6 +17,7 @@ class SummationDensity final : public DensityFormulation<D, K> {
   void afterSearch(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, double) override {
     const double w0 = kernel.W(0.0);
     loop.forEachFluid([&](std::size_t i) {
+      if (this->skipped(ps, i)) return;
       double rho = ps.m[i] * w0;
       loop.forEachNeighbour(i, [&](const Pair<D>& p) { rho += ps.m[p.j] * kernel.W(p.r); });
       ps.rho[i] = rho;
