@@ -56,9 +56,10 @@ TEST(QuiescentFreeze, ConductionOnlyContinuationKeepsTheSolidificationTime) {
   EXPECT_GT(frozen.thermal_steps, 0);
   EXPECT_LT(frozen.steps, full.steps / 2);
   // The same solidification time within 5 %. Measured 2026-12-18 (this test, two threads): 183.9 us in
-  // 36,964 steps without the freeze, 180.0 us in 3,636 steps with it (270 thermal-limited): -2.1 %. (`splatsph
-  // run` on one thread: 181.0 and 178.0 us; the code before that day: 181.2 and 178.0 us.) At the freeze
-  // (rms speed < 2 % of V for 2 us) the splat still creeps at up to ~0.3 m/s, which the full run lets it do.
+  // 36,964 steps without the freeze, 180.0 us in 3,636 steps with it (270 thermal-limited): -2.1 %.
+  // (`splatsph run` on one thread: 181.0 and 178.0 us; the code before that day: 181.2 and 178.0 us.) At the
+  // freeze (rms speed < 2 % of V for 2 us) the splat still creeps at up to ~0.3 m/s, which the full run lets
+  // it do.
   EXPECT_NEAR(frozen.time / full.time, 1.0, 0.05);
 }
 
