@@ -463,8 +463,12 @@ NOTES = """
   numerics.spacing=3e-6,1.5e-6,0.75e-6,0.375e-6` continues it).
 - One run per choice: with the noise floor this large, a choice's effect on the final xi and the deposited
   mass needs several perturbed runs per choice (the mean and spread of each), which multiplies the cost.
-- The 3D ladder, the solidification time at dx = 0.375 um, and item 4's other shortcuts (solid particles
-  out of the momentum loop, deep wall particles not updated, surface tension skipped at large We).
+- The 3D ladder, and the solidification time at dx = 0.375 um.
+- Item 4's other shortcuts (frozen particles out of the momentum and density loops, quiet substrate
+  particles not updated, surface tension at large We) came after these studies, which ran the code before
+  them: they are measured in docs/performance.md, "Only what the scene requires". The frozen-particle
+  shortcut saves 19 % of the CPU time once 70 % of the droplet is solid and moves the metrics above by
+  less than their noise floor.
 """
 
 if __name__ == "__main__":
