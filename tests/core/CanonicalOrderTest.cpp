@@ -1,6 +1,7 @@
 // The neighbour search is an implementation detail: with the lists in canonical order and the
 // re-sort on a fixed grid, the search's cell size changes no bit of a run (impact scenes in 2D and
-// 3D, summation and continuity density, heat, phase and surface tension, re-sorts included).
+// 3D, summation and continuity density, heat, phase and surface tension, re-sorts included), and
+// neither does a Verlet skin (numerics.neighbour_skin).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,11 +18,14 @@ Case smokeCase(const std::vector<std::string>& overrides) {
   return readCase(std::string(SPLAT_SOURCE_DIR) + "/cases/smoke-2d.toml", all);
 }
 
-/// Steps a case with 1 and with `k` search cells per support and compares every frame array bitwise.
-void expectSameRun(Case c, int k, int steps) {
+/// Steps a case with 1 and with `k` search cells per support (and a Verlet skin `skin`, in supports)
+/// and compares every frame array bitwise.
+void expectSameRun(Case c, int k, int steps, double skin = 0.0) {
   c.numerics.cells_per_support = 1;
+  c.numerics.neighbour_skin = 0.0;
   auto a = makeSimulation(c);
   c.numerics.cells_per_support = k;
+  c.numerics.neighbour_skin = skin;
   auto b = makeSimulation(c);
   for (int s = 0; s < steps; ++s) {
     a->step();
@@ -51,6 +55,22 @@ TEST(CanonicalOrder, SearchCellSizeChangesNothing3D) {
   expectSameRun(smokeCase({"dimension=3", "numerics.spacing=4e-6", "substrate.width=100e-6",
                            "substrate.length=100e-6", "physics.heat=artificial_heat"}),
                 2, 60);
+}
+
+// A Verlet skin (numerics.neighbour_skin) reuses candidate lists across steps: the same lists, the same
+// run. The coherent-film numerics of the reference case (shifting, continuity, Morris, the frozen skin).
+TEST(CanonicalOrder, VerletSkinChangesNothing2D) {
+  expectSameRun(
+      readCase(std::string(SPLAT_SOURCE_DIR) + "/cases/ysz-2d-45deg.toml",
+               {parseOverride("numerics.spacing=3e-6"), parseOverride("numerics.reorder_interval=20")}),
+      1, 300, 0.1);
+  expectSameRun(smokeCase({}), 2, 120, 0.3);
+}
+
+TEST(CanonicalOrder, VerletSkinChangesNothing3D) {
+  expectSameRun(smokeCase({"dimension=3", "numerics.spacing=4e-6", "substrate.width=100e-6",
+                           "substrate.length=100e-6", "physics.heat=artificial_heat"}),
+                1, 60, 0.1);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -65,6 +66,44 @@ TEST(NeighbourSearch, MatchesBruteForceThirdCellsPeriodic2D) { compareWithBruteF
 TEST(NeighbourSearch, MatchesBruteForceHalfCellsPeriodic3D) { compareWithBruteForce<3>(true, true, 9u, 2); }
 
 // The lists, and the re-sort permutation, are the same whatever the cell size.
+// With a Verlet skin the lists are the cell search's own at every update, in the same order, while
+// particles move (up to a tenth of the skin a step), retire and are re-sorted; the candidates must have
+// been reused (else the test says nothing about them).
+template <int D>
+void skinListsEqualFreshLists(bool periodic, bool wall_wall, unsigned seed) {
+  const double box = 1.0, support = 0.13, skin = 0.2 * support;
+  ParticleSet<D> ps = randomSet<D>(D == 2 ? 1500 : 3000, D == 2 ? 500 : 1000, box, seed);
+  NeighbourSearch<D> fresh(support), verlet(support);
+  verlet.setSkin(skin);
+  for (NeighbourSearch<D>* ns : {&fresh, &verlet}) {
+    if (periodic) ns->grid().setPeriodic(0, 0.0, box);
+    ns->setWallWallPairs(wall_wall);
+  }
+  std::mt19937 rng(seed + 100);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int step = 0; step < 60; ++step) {
+    for (auto& x : ps.x) {
+      for (int a = 0; a < D; ++a) x[a] += 0.1 * skin / std::sqrt(double(D)) * u(rng);
+      if (periodic) fresh.grid().wrap(x);
+    }
+    if (step == 20)
+      for (std::size_t i = 0; i < ps.fluidCount(); i += 150) ps.retired[i] = 1;
+    if (step == 40) ps.permute(fresh.reorderPermutation(ps));
+    fresh.update(ps);
+    verlet.update(ps);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      ASSERT_EQ(verlet.count(i), fresh.count(i)) << "step " << step << ", particle " << i;
+      ASSERT_TRUE(std::equal(fresh.neighbours(i), fresh.neighbours(i) + fresh.count(i), verlet.neighbours(i)))
+          << "step " << step << ", particle " << i;
+    }
+  }
+  EXPECT_GT(verlet.reuses(), 2 * verlet.searches());
+  EXPECT_GE(verlet.searches(), 3);  // the move, the retirement and the re-sort each forced one
+}
+TEST(NeighbourSearch, SkinListsEqualFreshLists2D) { skinListsEqualFreshLists<2>(false, false, 11u); }
+TEST(NeighbourSearch, SkinListsEqualFreshListsWallWall2D) { skinListsEqualFreshLists<2>(false, true, 12u); }
+TEST(NeighbourSearch, SkinListsEqualFreshListsPeriodic3D) { skinListsEqualFreshLists<3>(true, true, 13u); }
+
 TEST(NeighbourSearch, ListsAndReorderDoNotDependOnCellSize) {
   ParticleSet<3> ps = randomSet<3>(2000, 600, 1.0, 11u);
   NeighbourSearch<3> a(0.13), b(0.13);

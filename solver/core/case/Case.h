@@ -96,6 +96,7 @@ struct NumericsSpec {
   int reorder_interval = 50;                     ///< steps between spatial re-sorts of particles
   int cells_per_support =
       1;  ///< neighbour-search cells per kernel support (speed only: results do not depend on it)
+  double neighbour_skin = 0.05;  ///< Verlet skin / kernel support (0: the cell search every step)
   bool skip_idle = true;  ///< skip work whose result is known: frozen particles, quiet conducting walls
 };
 

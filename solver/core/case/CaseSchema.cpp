@@ -233,6 +233,14 @@ Schema<Case> makeCaseSchema() {
       "neighbour-search cells per kernel support along each axis (speed only: neighbour lists are in "
       "canonical order, so results do not depend on it)",
       1, 4);
+  s.number(
+      "numerics.neighbour_skin", [](C& c) -> double& { return c.numerics.neighbour_skin; }, "",
+      "Verlet skin as a fraction of the kernel support: the cell search builds candidate lists out to "
+      "support x (1 + skin) and runs again only when a particle has moved half the skin; each step filters "
+      "them (speed only: the lists, and so every result, are the same for any skin; 0: the cell search "
+      "every step; 0.05 measured fastest on the dam breaks, x1.4-1.5, at +40 % memory in 3D: "
+      "docs/performance.md)",
+      0, 1);
   s.boolean(
       "numerics.skip_idle", [](C& c) -> bool& { return c.numerics.skip_idle; },
       "skip work whose result is known: frozen fluid particles (solid acting as wall) leave the momentum "

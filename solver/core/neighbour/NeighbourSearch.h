@@ -1,8 +1,15 @@
 #pragma once
 // Cell-linked list with a counting sort into cell order, and compact per-particle neighbour lists
-// (fixed stride, canonical order: ascending index) rebuilt every step. Fluid particles see fluid and wall
-// neighbours; wall particles see fluid neighbours only, unless wall-wall pairs are requested (conducting
-// substrate).
+// (fixed stride, canonical order: ascending index) for the current positions at every update. Fluid
+// particles see fluid and wall neighbours; wall particles see fluid neighbours only, unless wall-wall
+// pairs are requested (conducting substrate).
+// With a skin (setSkin, numerics.neighbour_skin; Verlet 1967) the cell search runs only now and then:
+// it builds candidate lists out to support + skin, and each update filters them to the pairs closer
+// than the support. The candidates hold every such pair as long as no particle has moved more than
+// skin/2 since they were built (then no pair has closed by more than the skin); past that, or when the
+// particles' order, retirement or the wall-wall setting changed, the cell search runs again. The
+// filtered lists are the lists the cell search would give, in the same order, so no result depends on
+// the skin or on when the candidates were built.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -25,51 +32,72 @@ class NeighbourSearch {
 
   CellGrid<D>& grid() { return grid_; }
   const CellGrid<D>& grid() const { return grid_; }
-  void setWallWallPairs(bool on) { wall_wall_ = on; }
+  void setWallWallPairs(bool on) {
+    if (on != wall_wall_) built_ = false;
+    wall_wall_ = on;
+  }
   bool wallWallPairs() const { return wall_wall_; }
+  /// The Verlet skin, m (0: the cell search at every update).
+  void setSkin(double skin) {
+    skin_ = std::max(0.0, skin);
+    built_ = false;
+  }
+  double skin() const { return skin_; }
+  /// Cell searches run and updates served from the candidate lists, since construction.
+  long searches() const { return searches_; }
+  long reuses() const { return reuses_; }
 
   /// Counting sort of fluid and wall particles into cells. A retired fluid particle
   /// (ParticleSet::retired) gets the sentinel cell cellCount(), which the sort leaves out: no cell
   /// range holds it, so no list can name it and the pair scan needs no test for it.
-  void sortIntoCells(const ParticleSet<D>& ps) {
+  void sortIntoCells(const ParticleSet<D>& ps) { sortIntoCells(ps, grid_); }
+
+ private:
+  void sortIntoCells(const ParticleSet<D>& ps, CellGrid<D>& grid) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
-    fitToParticles(grid_, ps);
+    fitToParticles(grid, ps);
     cell_.resize(n);
-    const auto retired_cell = static_cast<std::uint32_t>(grid_.cellCount());
+    const auto retired_cell = static_cast<std::uint32_t>(grid.cellCount());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
-      cell_[i] = i < nf && ps.retired[i] ? retired_cell : static_cast<std::uint32_t>(grid_.cellOf(ps.x[i]));
-    countingSort(cell_, grid_.cellCount(), 0, nf, fluid_start_, fluid_sorted_);
-    countingSort(cell_, grid_.cellCount(), nf, n, wall_start_, wall_sorted_);
+      cell_[i] = i < nf && ps.retired[i] ? retired_cell : static_cast<std::uint32_t>(grid.cellOf(ps.x[i]));
+    countingSort(cell_, grid.cellCount(), 0, nf, fluid_start_, fluid_sorted_);
+    countingSort(cell_, grid.cellCount(), nf, n, wall_start_, wall_sorted_);
   }
 
+ public:
   /// Builds the neighbour lists of all particles for the current positions (after sortIntoCells).
   /// Each list is in canonical order, ascending particle index (fluid before wall), whatever the
   /// cell size or scan order: every pair sum then adds its terms in an order that depends on the
   /// particles alone, so a change to the search never changes a result. A retired fluid particle
   /// (ParticleSet::retired) has an empty list and is in none.
-  void buildLists(const ParticleSet<D>& ps) {
+  void buildLists(const ParticleSet<D>& ps) { buildLists(ps, grid_, list_, count_, stride_); }
+
+ private:
+  /// The lists of every particle out to grid.support(), after sortIntoCells(ps, grid).
+  void buildLists(const ParticleSet<D>& ps, const CellGrid<D>& grid, std::vector<std::uint32_t>& list,
+                  std::vector<int>& count, int& stride) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
-    count_.assign(n, 0);
-    if (stride_ == 0) stride_ = D == 2 ? 48 : 160;
+    count.assign(n, 0);
+    if (stride == 0) stride = D == 2 ? 48 : 160;
     for (;;) {
-      list_.resize(static_cast<std::size_t>(n) * stride_);
+      list.resize(static_cast<std::size_t>(n) * stride);
       int worst = 0;
-      const double s2 = grid_.support() * grid_.support();
-      const bool row0 = !grid_.periodic(0);  // axis-0 rows contiguous (see below)
-      const int n0 = grid_.cells(0);
-      const int reach = grid_.cellsPerSupport();
+      const double s2 = grid.support() * grid.support();
+      const bool row0 = !grid.periodic(0);  // axis-0 rows contiguous (see below)
+      const int n0 = grid.cells(0);
+      const int reach = grid.cellsPerSupport();
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : worst)
       for (long i = 0; i < n; ++i) {
         const bool fluid = i < nf;
         if (fluid && ps.retired[i]) {  // out of the flow: neither sees nor is seen
-          count_[i] = 0;
+          count[i] = 0;
           continue;
         }
         const Vec xi = ps.x[i];
-        const auto ci = grid_.coords(xi);
+        const auto ci = grid.coords(xi);
         // The ranges of the sorted arrays to scan: rows of cells along axis 0 are consecutive, so
         // one range per row ((2 reach + 1)^(D-1) rows) unless axis 0 is periodic (then one per
         // cell). Fluid ranges first, then wall ranges: in a list of particles kept in cell order
@@ -79,7 +107,7 @@ class NeighbourSearch {
         auto collect = [&](const std::vector<std::uint32_t>& start) {
           forEachRow(reach, [&](const std::array<int, D>& off) {
             if (row0) {
-              const long cell = grid_.neighbourCell(ci, off);
+              const long cell = grid.neighbourCell(ci, off);
               if (cell < 0) return;
               const long first = cell - std::min(ci[0], reach), last = cell + std::min(n0 - 1 - ci[0], reach);
               range[2 * nr] = start[first];
@@ -89,7 +117,7 @@ class NeighbourSearch {
             }
             std::array<int, D> o = off;
             for (o[0] = -reach; o[0] <= reach; ++o[0]) {
-              const long cell = grid_.neighbourCell(ci, o);
+              const long cell = grid.neighbourCell(ci, o);
               if (cell < 0) continue;
               range[2 * nr] = start[cell];
               range[2 * nr + 1] = start[cell + 1];
@@ -100,14 +128,14 @@ class NeighbourSearch {
         collect(fluid_start_);
         const int nr_fluid = nr;
         if (fluid || wall_wall_) collect(wall_start_);
-        std::uint32_t* out = &list_[static_cast<std::size_t>(i) * stride_];
-        const int cap = stride_;
+        std::uint32_t* out = &list[static_cast<std::size_t>(i) * stride];
+        const int cap = stride;
         int k = 0;
         for (int r = 0; r < nr; ++r) {
           const std::uint32_t* sorted = r < nr_fluid ? fluid_sorted_.data() : wall_sorted_.data();
           for (std::uint32_t q = range[2 * r]; q < range[2 * r + 1]; ++q) {
             const std::uint32_t j = sorted[q];
-            const Vec d = grid_.separation(xi, ps.x[j]);
+            const Vec d = grid.separation(xi, ps.x[j]);
             if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) {
               if (k < cap) out[k] = j;
               ++k;
@@ -115,18 +143,102 @@ class NeighbourSearch {
           }
         }
         if (k <= cap) insertionSort(out, k);
-        count_[i] = k;
+        count[i] = k;
         worst = std::max(worst, k);
       }
-      if (worst <= stride_) break;
-      stride_ = worst + worst / 4 + 1;  // grow and rebuild
+      if (worst <= stride) break;
+      stride = worst + worst / 4 + 1;  // grow and rebuild
     }
   }
 
-  /// Both steps: sort into cells, then build the lists.
+  /// The candidates filtered to the pairs closer than the support, in their (ascending) order;
+  /// particles retired since the candidates were built drop out.
+  void filterCandidates(const ParticleSet<D>& ps) {
+    const long n = static_cast<long>(ps.size());
+    const long nf = static_cast<long>(ps.fluidCount());
+    if (stride_ < cand_stride_) stride_ = cand_stride_;  // a list is never longer than its candidates
+    list_.resize(static_cast<std::size_t>(n) * stride_);
+    count_.resize(n);
+    const double s2 = grid_.support() * grid_.support();
+#pragma omp parallel for schedule(dynamic, 256)
+    for (long i = 0; i < n; ++i) {
+      if (i < nf && ps.retired[i]) {
+        count_[i] = 0;
+        continue;
+      }
+      const Vec xi = ps.x[i];
+      const std::uint32_t* c = &cand_[static_cast<std::size_t>(i) * cand_stride_];
+      std::uint32_t* out = &list_[static_cast<std::size_t>(i) * stride_];
+      int k = 0;
+      for (int q = 0; q < cand_count_[i]; ++q) {
+        const std::uint32_t j = c[q];
+        if (static_cast<long>(j) < nf && ps.retired[j]) continue;
+        if (grid_.separation(xi, ps.x[j]).squaredNorm() < s2) out[k++] = j;
+      }
+      count_[i] = k;
+    }
+  }
+
+  /// The skin, shrunk where a periodic axis holds too few wide cells for the scan to see each cell once
+  /// (2 reach + 1); 0 where even the support alone leaves no room.
+  double usableSkin() const {
+    double skin = skin_;
+    const int reach = grid_.cellsPerSupport();
+    for (int a = 0; a < D; ++a)
+      if (grid_.periodic(a)) {
+        const double widest = grid_.periodLength(a) / (2 * reach + 1) * reach;  // support + skin at most
+        skin = std::min(skin, 0.999 * (widest - grid_.support()));
+      }
+    return skin > 0.0 ? skin : 0.0;
+  }
+
+  /// Whether the candidates still hold every pair: the same particles in the same order, none
+  /// retired or returned, none moved more than skin/2 since they were built.
+  bool candidatesHold(const ParticleSet<D>& ps, double skin) const {
+    const long n = static_cast<long>(ps.size());
+    if (!built_ || n != static_cast<long>(ref_x_.size()) || ps.fluidCount() != ref_fluid_ ||
+        skin != built_skin_)
+      return false;
+    const double h2 = 0.25 * skin * skin;
+    bool hold = true;
+#pragma omp parallel for schedule(static) reduction(&& : hold)
+    for (long i = 0; i < n; ++i)
+      hold = hold && ps.id[i] == ref_id_[i] && ps.retired[i] == ref_retired_[i] &&
+             grid_.separation(ps.x[i], ref_x_[i]).squaredNorm() < h2;
+    return hold;
+  }
+
+ public:
+  /// The lists for the current positions: the cell search (sort into cells, then build the lists),
+  /// or, with a skin, the candidates filtered when they still hold (see the file's head).
   void update(const ParticleSet<D>& ps) {
-    sortIntoCells(ps);
-    buildLists(ps);
+    const double skin = usableSkin();
+    if (skin <= 0.0) {
+      sortIntoCells(ps);
+      buildLists(ps);
+      ++searches_;
+      return;
+    }
+    if (candidatesHold(ps, skin)) {
+      filterCandidates(ps);
+      ++reuses_;
+      return;
+    }
+    CellGrid<D> wide(grid_.support() + skin);
+    wide.setCellsPerSupport(grid_.cellsPerSupport());
+    for (int a = 0; a < D; ++a)
+      if (grid_.periodic(a))
+        wide.setPeriodic(a, grid_.periodLow(a), grid_.periodLow(a) + grid_.periodLength(a));
+    sortIntoCells(ps, wide);
+    buildLists(ps, wide, cand_, cand_count_, cand_stride_);
+    ref_x_ = ps.x;
+    ref_id_ = ps.id;
+    ref_retired_ = ps.retired;
+    ref_fluid_ = ps.fluidCount();
+    built_skin_ = skin;
+    built_ = true;
+    filterCandidates(ps);
+    ++searches_;
   }
 
   int count(std::size_t i) const { return count_[i]; }
@@ -160,7 +272,10 @@ class NeighbourSearch {
   }
 
   double bytesPerParticle() const {
-    return stride_ * sizeof(std::uint32_t) + sizeof(int) + 2 * sizeof(std::uint32_t);
+    const double lists = stride_ * sizeof(std::uint32_t) + sizeof(int) + 2 * sizeof(std::uint32_t);
+    if (usableSkin() <= 0.0) return lists;
+    return lists + cand_stride_ * sizeof(std::uint32_t) + sizeof(int) + sizeof(Vec) + sizeof(std::int64_t) +
+           1;
   }
 
  private:
@@ -213,6 +328,18 @@ class NeighbourSearch {
 
   CellGrid<D> grid_;
   bool wall_wall_ = false;
+  double skin_ = 0.0;
+  // The candidate lists (skin > 0) and the particles they were built for.
+  bool built_ = false;
+  int cand_stride_ = 0;
+  std::vector<int> cand_count_;
+  std::vector<std::uint32_t> cand_;
+  std::vector<Vec> ref_x_;
+  std::vector<std::int64_t> ref_id_;
+  std::vector<std::uint8_t> ref_retired_;
+  std::size_t ref_fluid_ = 0;
+  double built_skin_ = 0.0;
+  long searches_ = 0, reuses_ = 0;
   std::vector<std::uint32_t> cell_;
   std::vector<std::uint32_t> fluid_start_, fluid_sorted_, wall_start_, wall_sorted_;
   int stride_ = 0;

@@ -27,6 +27,7 @@ SphSolver<D, K>::SphSolver(const Case& c, Scene<D> scene, const std::function<vo
       search_(kernel_.support()),
       control_(c.time) {
   search_.grid().setCellsPerSupport(c.numerics.cells_per_support);
+  search_.setSkin(c.numerics.neighbour_skin * kernel_.support());
   if (configure) configure(search_.grid());
   setUp(std::move(scene));
 }
