@@ -106,21 +106,35 @@ void BM_SummationDensity(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_SummationDensity, 2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_SummationDensity, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The dam break's momentum equation as its case configures it, with the Adami walls and gravity.
+template <int D>
+struct DamBreakMomentum : DamBreakParts<D> {
+  TaitEos eos;
+  VecD<D> gravity = VecD<D>::Zero();
+  AdamiWalls<D, WendlandC2<D>> walls;
+  MomentumEquation<D, WendlandC2<D>> momentum;
+  DamBreakMomentum()
+      : eos(this->c.material.density, this->c.numerics.sound_speed, 7.0, 0.0),
+        gravity(downwards()),
+        walls(this->c, gravity) {
+    momentum.configure(this->c, eos, this->kernel, gravity);
+  }
+  static VecD<D> downwards() {
+    VecD<D> g = VecD<D>::Zero();
+    g[D - 1] = -9.81;
+    return g;
+  }
+};
+
 // Eq. 2 pair loop (pressure, artificial viscosity as the case sets) with the Adami walls before it.
 template <int D>
 void BM_Momentum(benchmark::State& state) {
-  DamBreakParts<D> d;
-  const TaitEos eos(d.c.material.density, d.c.numerics.sound_speed, 7.0, 0.0);
-  VecD<D> gravity = VecD<D>::Zero();
-  gravity[D - 1] = -9.81;
-  const AdamiWalls<D, WendlandC2<D>> walls(d.c, gravity);
-  MomentumEquation<D, WendlandC2<D>> momentum;
-  momentum.configure(d.c, eos, d.kernel, gravity);
+  DamBreakMomentum<D> d;
   const PairLoop<D> loop(d.ps, d.search);
   std::vector<MatD<D>> tau(d.ps.fluidCount(), MatD<D>::Zero());
   for (auto _ : state) {
-    walls.extrapolate(d.ps, loop, d.kernel, eos);
-    momentum.evaluate(d.ps, loop, d.kernel, MomentumInputs<D>{d.ps, &tau});
+    d.walls.extrapolate(d.ps, loop, d.kernel, d.eos);
+    d.momentum.evaluate(d.ps, loop, d.kernel, MomentumInputs<D>{d.ps, &tau});
   }
   d.counters(state);
 }
@@ -133,25 +147,19 @@ BENCHMARK_TEMPLATE(BM_Momentum, 3)->Unit(benchmark::kMillisecond)->UseRealTime()
 // same accelerations bit for bit (MomentumTermTest.cpp).
 template <int D>
 void BM_MomentumTerms(benchmark::State& state) {
-  DamBreakParts<D> d;
-  const TaitEos eos(d.c.material.density, d.c.numerics.sound_speed, 7.0, 0.0);
-  VecD<D> gravity = VecD<D>::Zero();
-  gravity[D - 1] = -9.81;
-  const AdamiWalls<D, WendlandC2<D>> walls(d.c, gravity);
-  MomentumEquation<D, WendlandC2<D>> momentum;
-  momentum.configure(d.c, eos, d.kernel, gravity);
-  if (!momentum.compiled()) {
+  DamBreakMomentum<D> d;
+  if (!d.momentum.compiled()) {
     state.SkipWithError("the dam break's momentum terms are not a compiled set");
     return;
   }
   const PairLoop<D> loop(d.ps, d.search);
-  walls.extrapolate(d.ps, loop, d.kernel, eos);
+  d.walls.extrapolate(d.ps, loop, d.kernel, d.eos);
   const MomentumInputs<D> in{d.ps, nullptr};
   for (auto _ : state) {
     if (state.range(0) == 0)
-      momentum.evaluateFlagged(d.ps, loop, d.kernel, in);
+      d.momentum.evaluateFlagged(d.ps, loop, d.kernel, in);
     else
-      momentum.evaluate(d.ps, loop, d.kernel, in);
+      d.momentum.evaluate(d.ps, loop, d.kernel, in);
   }
   d.counters(state);
 }
