@@ -120,5 +120,31 @@ TEST(ContinuumSurfaceForce, ModeTwoPeriodWithin10PercentOfRayleigh2D) {
   EXPECT_LT(std::abs(m.period - m.rayleigh_period) / m.rayleigh_period, 0.10);
 }
 
+// Characterisation (issue 13, item 3), run by hand: the Laplace pressure of a 22.5 um drop and the
+// mode-2 period of a 30 um drop at dx = 3, 1.5 and 0.75 um (the drop fixed, dx halved), with the
+// observed order where the errors shrink. docs/validation.md has the numbers.
+//   build/bin/splat_csf_physics_tests --gtest_also_run_disabled_tests --gtest_filter='*ConvergenceSurvey*'
+TEST(ContinuumSurfaceForce, DISABLED_ConvergenceSurvey) {
+  const double dxs[3] = {3e-6, 1.5e-6, 0.75e-6};
+  double laplace[3], period[3];
+  for (int k = 0; k < 3; ++k) {
+    Case c = csfCase();
+    c.numerics.spacing = dxs[k];
+    const CalibrationSettings s = settings();
+    const LaplaceSample d = measureStaticDrop(c, 22.5e-6, s.target_sigma, s);
+    laplace[k] = (d.pressure - s.target_sigma / d.radius) / (s.target_sigma / d.radius);
+    CalibrationSettings so = s;
+    so.oscillation_periods = 2.3;
+    const ModeTwoResult m = measureModeTwo(c, 30e-6, s.target_sigma, so, nullptr);
+    period[k] = (m.period - m.rayleigh_period) / m.rayleigh_period;
+    std::printf("dx = %.2f um: Laplace R = %.2f um %+.2f %% (fluctuation +- %.2f %%); mode 2 %+.2f %%\n",
+                dxs[k] * 1e6, d.radius * 1e6, 100 * laplace[k], 100 * d.spread / (s.target_sigma / d.radius),
+                100 * period[k]);
+  }
+  std::printf("observed order: Laplace %.2f, %.2f; mode 2 %.2f, %.2f\n",
+              std::log2(std::abs(laplace[0] / laplace[1])), std::log2(std::abs(laplace[1] / laplace[2])),
+              std::log2(std::abs(period[0] / period[1])), std::log2(std::abs(period[1] / period[2])));
+}
+
 }  // namespace
 }  // namespace splat
