@@ -33,26 +33,23 @@ class NeighbourSearch {
   CellGrid<D>& grid() { return grid_; }
   const CellGrid<D>& grid() const { return grid_; }
   void setWallWallPairs(bool on) {
-    if (on != wall_wall_) built_ = false;
+    if (on != wall_wall_) built_skin_ = 0.0;
     wall_wall_ = on;
   }
   bool wallWallPairs() const { return wall_wall_; }
   /// The Verlet skin, m (0: the cell search at every update).
   void setSkin(double skin) {
     skin_ = std::max(0.0, skin);
-    built_ = false;
+    built_skin_ = 0.0;
   }
-  double skin() const { return skin_; }
   /// Cell searches run and updates served from the candidate lists, since construction.
   long searches() const { return searches_; }
   long reuses() const { return reuses_; }
 
+ private:
   /// Counting sort of fluid and wall particles into cells. A retired fluid particle
   /// (ParticleSet::retired) gets the sentinel cell cellCount(), which the sort leaves out: no cell
   /// range holds it, so no list can name it and the pair scan needs no test for it.
-  void sortIntoCells(const ParticleSet<D>& ps) { sortIntoCells(ps, grid_); }
-
- private:
   void sortIntoCells(const ParticleSet<D>& ps, CellGrid<D>& grid) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
@@ -66,16 +63,11 @@ class NeighbourSearch {
     countingSort(cell_, grid.cellCount(), nf, n, wall_start_, wall_sorted_);
   }
 
- public:
-  /// Builds the neighbour lists of all particles for the current positions (after sortIntoCells).
-  /// Each list is in canonical order, ascending particle index (fluid before wall), whatever the
-  /// cell size or scan order: every pair sum then adds its terms in an order that depends on the
-  /// particles alone, so a change to the search never changes a result. A retired fluid particle
-  /// (ParticleSet::retired) has an empty list and is in none.
-  void buildLists(const ParticleSet<D>& ps) { buildLists(ps, grid_, list_, count_, stride_); }
-
- private:
-  /// The lists of every particle out to grid.support(), after sortIntoCells(ps, grid).
+  /// Builds the neighbour lists of all particles for the current positions out to grid.support()
+  /// (after sortIntoCells(ps, grid)). Each list is in canonical order, ascending particle index (fluid
+  /// before wall), whatever the cell size or scan order: every pair sum then adds its terms in an
+  /// order that depends on the particles alone, so a change to the search never changes a result. A
+  /// retired fluid particle (ParticleSet::retired) has an empty list and is in none.
   void buildLists(const ParticleSet<D>& ps, const CellGrid<D>& grid, std::vector<std::uint32_t>& list,
                   std::vector<int>& count, int& stride) {
     const long n = static_cast<long>(ps.size());
@@ -196,8 +188,7 @@ class NeighbourSearch {
   /// retired or returned, none moved more than skin/2 since they were built.
   bool candidatesHold(const ParticleSet<D>& ps, double skin) const {
     const long n = static_cast<long>(ps.size());
-    if (!built_ || n != static_cast<long>(ref_x_.size()) || ps.fluidCount() != ref_fluid_ ||
-        skin != built_skin_)
+    if (skin != built_skin_ || n != static_cast<long>(ref_x_.size()) || ps.fluidCount() != ref_fluid_)
       return false;
     const double h2 = 0.25 * skin * skin;
     bool hold = true;
@@ -214,8 +205,8 @@ class NeighbourSearch {
   void update(const ParticleSet<D>& ps) {
     const double skin = usableSkin();
     if (skin <= 0.0) {
-      sortIntoCells(ps);
-      buildLists(ps);
+      sortIntoCells(ps, grid_);
+      buildLists(ps, grid_, list_, count_, stride_);
       ++searches_;
       return;
     }
@@ -224,11 +215,8 @@ class NeighbourSearch {
       ++reuses_;
       return;
     }
-    CellGrid<D> wide(grid_.support() + skin);
+    CellGrid<D> wide = gridWithPeriods(grid_.support() + skin);
     wide.setCellsPerSupport(grid_.cellsPerSupport());
-    for (int a = 0; a < D; ++a)
-      if (grid_.periodic(a))
-        wide.setPeriodic(a, grid_.periodLow(a), grid_.periodLow(a) + grid_.periodLength(a));
     sortIntoCells(ps, wide);
     buildLists(ps, wide, cand_, cand_count_, cand_stride_);
     ref_x_ = ps.x;
@@ -236,7 +224,6 @@ class NeighbourSearch {
     ref_retired_ = ps.retired;
     ref_fluid_ = ps.fluidCount();
     built_skin_ = skin;
-    built_ = true;
     filterCandidates(ps);
     ++searches_;
   }
@@ -255,9 +242,7 @@ class NeighbourSearch {
   /// bounding box, stable within a cell. It does not depend on the search's own cell size, so
   /// neither do particle indices nor (with the canonical lists) any result.
   std::vector<std::uint32_t> reorderPermutation(const ParticleSet<D>& ps) const {
-    CellGrid<D> g(grid_.support());
-    for (int a = 0; a < D; ++a)
-      if (grid_.periodic(a)) g.setPeriodic(a, grid_.periodLow(a), grid_.periodLow(a) + grid_.periodLength(a));
+    CellGrid<D> g = gridWithPeriods(grid_.support());
     const long n = static_cast<long>(ps.size()), nf = static_cast<long>(ps.fluidCount());
     fitToParticles(g, ps);
     std::vector<std::uint32_t> cell(n), order;
@@ -279,6 +264,13 @@ class NeighbourSearch {
   }
 
  private:
+  /// A grid of cells `support` wide with this search's periodic axes.
+  CellGrid<D> gridWithPeriods(double support) const {
+    CellGrid<D> g(support);
+    for (int a = 0; a < D; ++a)
+      if (grid_.periodic(a)) g.setPeriodic(a, grid_.periodLow(a), grid_.periodLow(a) + grid_.periodLength(a));
+    return g;
+  }
   /// Fits a grid over the particles' bounding box (the origin of cell indices).
   static void fitToParticles(CellGrid<D>& g, const ParticleSet<D>& ps) {
     Vec lo = Vec::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -330,7 +322,6 @@ class NeighbourSearch {
   bool wall_wall_ = false;
   double skin_ = 0.0;
   // The candidate lists (skin > 0) and the particles they were built for.
-  bool built_ = false;
   int cand_stride_ = 0;
   std::vector<int> cand_count_;
   std::vector<std::uint32_t> cand_;
@@ -338,7 +329,7 @@ class NeighbourSearch {
   std::vector<std::int64_t> ref_id_;
   std::vector<std::uint8_t> ref_retired_;
   std::size_t ref_fluid_ = 0;
-  double built_skin_ = 0.0;
+  double built_skin_ = 0.0;  ///< the skin the candidates were built with (0: none built)
   long searches_ = 0, reuses_ = 0;
   std::vector<std::uint32_t> cell_;
   std::vector<std::uint32_t> fluid_start_, fluid_sorted_, wall_start_, wall_sorted_;

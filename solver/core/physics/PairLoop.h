@@ -125,6 +125,15 @@ class PairLoop {
       body(static_cast<const Pair<D>&>(p));
     }
   }
+  /// Whether pred(j) holds for some neighbour index j of i (stops at the first; no geometry).
+  template <class Pred>
+  bool anyNeighbourIndex(std::size_t i, Pred&& pred) const {
+    const std::uint32_t* nb = ns_.neighbours(i);
+    const int cnt = ns_.count(i);
+    for (int k = 0; k < cnt; ++k)
+      if (pred(nb[k])) return true;
+    return false;
+  }
   /// body(j) for every neighbour index of i (no geometry: graph walks).
   template <class Body>
   void forEachNeighbourIndex(std::size_t i, Body&& body) const {

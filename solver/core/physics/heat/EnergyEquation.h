@@ -288,9 +288,7 @@ class EnergyEquation final : public PhysicsModel<D, K> {
   /// every pair's T_i - T_j is 0, so its rate is exactly 0 (the substrate away from the splat, before
   /// the heat reaches it). One pass over its neighbour indices, no pair geometry.
   static bool quiet(const PairLoop<D>& loop, const std::vector<double>& T, std::size_t w) {
-    bool still = true;
-    loop.forEachNeighbourIndex(w, [&](std::uint32_t j) { still = still && loop.isWall(j) && T[j] == T[w]; });
-    return still;
+    return !loop.anyNeighbourIndex(w, [&](std::uint32_t j) { return !loop.isWall(j) || T[j] != T[w]; });
   }
 
   Material mat_;

@@ -50,6 +50,7 @@ class MomentumEquationOf {
     gravity_ = gravity;
     skip_idle_ = c.numerics.skip_idle;
     std::apply([&](auto&... t) { (t.configure(c, eos, kernel), ...); }, terms_);
+    compiled_set_ = compiledSet();  // the terms' flags are set here and only here
   }
   template <template <int, class> class T>
   T<D, K>& term() {
@@ -60,30 +61,32 @@ class MomentumEquationOf {
     return std::get<T<D, K>>(terms_).on;
   }
   /// Whether the terms that are on form one of the CompiledTermSets (the pass without flags).
-  bool compiled() const { return compiledSet() >= 0; }
+  bool compiled() const { return compiled_set_ >= 0; }
 
   /// a_i of every fluid particle; 0 for a frozen one when numerics.skip_idle (the kicks and the
   /// drift pass it by, and no rate reads it: its work terms and continuity rates take a = 0).
   void evaluate(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel, const MomentumInputs<D>& in) {
-    std::apply([&](auto&... t) { ((t.on ? t.prepare(in) : void()), ...); }, terms_);
-    const int set = compiledSet();
-    bool done = false;
+    prepare(in);
+    if (compiled_set_ < 0)
+      return run<kFlagged>(ps, loop, kernel, std::make_index_sequence<sizeof...(Terms)>{});
     forEachSet([&](auto tag, int k) {
-      if (done || k != set) return;
-      run<decltype(tag)::mask>(ps, loop, kernel, std::make_index_sequence<sizeof...(Terms)>{});
-      done = true;
+      if (k == compiled_set_)
+        run<decltype(tag)::mask>(ps, loop, kernel, std::make_index_sequence<sizeof...(Terms)>{});
     });
-    if (!done) run<kFlagged>(ps, loop, kernel, std::make_index_sequence<sizeof...(Terms)>{});
   }
   /// The flagged pass whatever terms are on (tests and benchmarks compare the two).
   void evaluateFlagged(ParticleSet<D>& ps, const PairLoop<D>& loop, const K& kernel,
                        const MomentumInputs<D>& in) {
-    std::apply([&](auto&... t) { ((t.on ? t.prepare(in) : void()), ...); }, terms_);
+    prepare(in);
     run<kFlagged>(ps, loop, kernel, std::make_index_sequence<sizeof...(Terms)>{});
   }
 
  private:
   static constexpr unsigned kFlagged = ~0u;  ///< the pass that reads each term's flag per pair
+
+  void prepare(const MomentumInputs<D>& in) {
+    std::apply([&](auto&... t) { ((t.on ? t.prepare(in) : void()), ...); }, terms_);
+  }
 
   /// Position of term T in Terms (sizeof...(Terms): absent).
   template <template <int, class> class T>
@@ -162,6 +165,7 @@ class MomentumEquationOf {
 
   Vec gravity_ = Vec::Zero();
   bool skip_idle_ = true;
+  int compiled_set_ = -1;  ///< the CompiledTermSets entry the case's terms form (-1: the flagged pass)
   std::tuple<Terms<D, K>...> terms_;
 };
 

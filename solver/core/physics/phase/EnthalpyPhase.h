@@ -159,9 +159,7 @@ class EnthalpyPhase final : public PhysicsModel<D, K> {
     std::vector<std::size_t> queue;
     for (std::size_t i = 0; i < nf; ++i) {
       if (ej[i] != 0.0) continue;
-      bool touches = false;
-      loop.forEachNeighbourIndex(i, [&](std::uint32_t j) { touches = touches || loop.isWall(j); });
-      if (touches) {
+      if (loop.anyNeighbourIndex(i, [&](std::uint32_t j) { return loop.isWall(j); })) {
         reached[i] = 1;
         queue.push_back(i);
       }
