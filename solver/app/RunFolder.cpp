@@ -133,6 +133,7 @@ void RunFolder::writeRunJson(const Case& c, const RunInfo& info) const {
   if (!info.command_line.empty()) j["command_line"] = info.command_line;
   j["threads"] = info.threads;
   if (const char* wait = std::getenv("OMP_WAIT_POLICY")) j["omp_wait_policy"] = wait;
+  if (const char* spin = std::getenv("GOMP_SPINCOUNT")) j["gomp_spincount"] = spin;
   j["end"] = runEndName(info.result.end);
   if (!info.result.message.empty()) j["message"] = info.result.message;
   j["wall_time_s"] = info.result.wall_seconds;

@@ -202,6 +202,7 @@ std::string slurmScript(const SlurmSpec& s) {
   o << "set -euo pipefail\n"
     << "export OMP_NUM_THREADS=\"${SLURM_CPUS_PER_TASK:-" << s.cpus_per_task << "}\"\n"
     << "export OMP_WAIT_POLICY=PASSIVE\n"
+    << "export GOMP_SPINCOUNT=\"${GOMP_SPINCOUNT:-300}\"\n"  // as splatsph itself (main.cpp)
     << "exec";
   for (const auto& a : s.task_command)
     o << " " << (a == "$SLURM_ARRAY_TASK_ID" || a == "$OMP_NUM_THREADS" ? "\"" + a + "\"" : shellQuote(a));

@@ -8,9 +8,19 @@
 #include <set>
 
 #include "neighbour/NeighbourSearch.h"
+#include "physics/PairLoop.h"
 
 namespace splat {
 namespace {
+
+// Particle i's neighbours as every pair sum sees them (the pair loop's walk).
+template <int D>
+std::vector<std::uint32_t> neighboursOf(const ParticleSet<D>& ps, const NeighbourSearch<D>& ns,
+                                        std::size_t i) {
+  std::vector<std::uint32_t> out;
+  PairLoop<D>(ps, ns).forEachNeighbour(i, [&](const Pair<D>& p) { out.push_back(p.j); });
+  return out;
+}
 
 template <int D>
 ParticleSet<D> randomSet(int nfluid, int nwall, double box, unsigned seed) {
@@ -45,14 +55,18 @@ void compareWithBruteForce(bool periodic, bool wall_wall, unsigned seed, int cel
       if (periodic) d[0] -= box * std::round(d[0] / box);
       if (d.norm() < support) expected.insert(static_cast<std::uint32_t>(j));
     }
-    for (int k = 0; k < ns.count(i); ++k) found.insert(ns.neighbours(i)[k]);
+    const std::vector<std::uint32_t> nb = neighboursOf(ps, ns, i);
+    found.insert(nb.begin(), nb.end());
     // Canonical order: ascending index, so pair sums do not depend on the search.
-    ASSERT_TRUE(std::is_sorted(ns.neighbours(i), ns.neighbours(i) + ns.count(i))) << "particle " << i;
-    ASSERT_EQ(found.size(), static_cast<std::size_t>(ns.count(i))) << "duplicate neighbour of " << i;
+    ASSERT_TRUE(std::is_sorted(nb.begin(), nb.end())) << "particle " << i;
+    ASSERT_EQ(found.size(), nb.size()) << "duplicate neighbour of " << i;
     ASSERT_EQ(found, expected) << "particle " << i;
-    total += ns.count(i);
+    // Without a skin the candidates are the neighbours.
+    ASSERT_EQ(ns.candidateCount(i), static_cast<int>(nb.size())) << "particle " << i;
+    total += static_cast<long>(nb.size());
   }
   EXPECT_GT(total, 10L * static_cast<long>(n));  // the test is not vacuous
+  EXPECT_EQ(ns.pairCount(0, n), static_cast<double>(total));
 }
 
 TEST(NeighbourSearch, MatchesBruteForce2D) { compareWithBruteForce<2>(false, false, 1u); }
@@ -66,9 +80,9 @@ TEST(NeighbourSearch, MatchesBruteForceThirdCellsPeriodic2D) { compareWithBruteF
 TEST(NeighbourSearch, MatchesBruteForceHalfCellsPeriodic3D) { compareWithBruteForce<3>(true, true, 9u, 2); }
 
 // The lists, and the re-sort permutation, are the same whatever the cell size.
-// With a Verlet skin the lists are the cell search's own at every update, in the same order, while
-// particles move (up to a tenth of the skin a step), retire and are re-sorted; the candidates must have
-// been reused (else the test says nothing about them).
+// With a Verlet skin the lists are the cell search's own at every update, in the same order, while particles
+// move (up to a tenth of the skin a step), retire and are re-sorted; the candidates must have been reused and
+// must hold pairs beyond the support (else the test says nothing about them).
 template <int D>
 void skinListsEqualFreshLists(bool periodic, bool wall_wall, unsigned seed) {
   const double box = 1.0, support = 0.13, skin = 0.2 * support;
@@ -81,6 +95,7 @@ void skinListsEqualFreshLists(bool periodic, bool wall_wall, unsigned seed) {
   }
   std::mt19937 rng(seed + 100);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  long beyond = 0;
   for (int step = 0; step < 60; ++step) {
     for (auto& x : ps.x) {
       for (int a = 0; a < D; ++a) x[a] += 0.1 * skin / std::sqrt(double(D)) * u(rng);
@@ -92,11 +107,12 @@ void skinListsEqualFreshLists(bool periodic, bool wall_wall, unsigned seed) {
     fresh.update(ps);
     verlet.update(ps);
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      ASSERT_EQ(verlet.count(i), fresh.count(i)) << "step " << step << ", particle " << i;
-      ASSERT_TRUE(std::equal(fresh.neighbours(i), fresh.neighbours(i) + fresh.count(i), verlet.neighbours(i)))
-          << "step " << step << ", particle " << i;
+      const std::vector<std::uint32_t> nb = neighboursOf(ps, verlet, i);
+      ASSERT_EQ(nb, neighboursOf(ps, fresh, i)) << "step " << step << ", particle " << i;
+      beyond += verlet.candidateCount(i) - static_cast<long>(nb.size());
     }
   }
+  EXPECT_GT(beyond, 0);
   EXPECT_GT(verlet.reuses(), 2 * verlet.searches());
   EXPECT_GE(verlet.searches(), 3);  // the move, the retirement and the re-sort each forced one
 }
@@ -115,6 +131,28 @@ TEST(NeighbourSearch, ListsAndReorderDoNotDependOnCellSize) {
     ASSERT_EQ(a.count(i), b.count(i));
     ASSERT_TRUE(std::equal(a.neighbours(i), a.neighbours(i) + a.count(i), b.neighbours(i)))
         << "particle " << i;
+  }
+}
+
+// Memory follows the pairs: wall particles out of reach of the fluid cost their offset and count,
+// not a list as long as the longest (the fixed stride this replaced held 10x the pairs here).
+TEST(NeighbourSearch, ListMemoryFollowsThePairs) {
+  ParticleSet<3> ps = randomSet<3>(2000, 0, 0.5, 21u);
+  std::mt19937 rng(22u);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 18000; ++k)  // walls in a slab far below the fluid
+    ps.add(ParticleKind::Wall, VecD<3>(u(rng), u(rng), -2.0 - 0.5 * u(rng)), VecD<3>::Zero(), 1.0, 1.0, 0.0);
+  for (double skin : {0.0, 0.1}) {
+    NeighbourSearch<3> ns(0.1);
+    ns.setSkin(skin * 0.1);
+    ns.update(ps);
+    double candidates = 0.0;
+    for (std::size_t i = 0; i < ps.size(); ++i) candidates += ns.candidateCount(i);
+    const double pairs = ns.pairCount(0, ps.size());
+    ASSERT_GT(pairs, 20.0 * 2000);  // the fluid is dense enough to matter
+    const double lists = (skin > 0 ? candidates + pairs : pairs) * sizeof(std::uint32_t) / ps.size();
+    EXPECT_LT(ns.bytesPerParticle(), 1.3 * lists + 64.0) << "skin " << skin;
+    EXPECT_GT(ns.bytesPerParticle(), lists) << "skin " << skin;
   }
 }
 

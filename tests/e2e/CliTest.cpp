@@ -120,18 +120,22 @@ TEST_F(Cli, BenchOnDualSphysicsSceneReportsFluidParticleSteps) {
   EXPECT_NE(r.out.find("Mfluid-st/s"), std::string::npos) << r.out;
 }
 
-// Without a wait policy of the user's, the solver runs with passive waiting (main.cpp); one the user
-// set is kept. run.json records the policy the run had.
+// Without a wait policy of the user's, the solver runs with passive waiting after a short spin
+// (main.cpp); a policy or spin count the user set is kept. run.json records what the run had.
 TEST_F(Cli, PassiveWaitingUnlessTheUserChoseAPolicy) {
   const std::string args =
       "run '" + smokeCase() + "' -o o -q --force --set time.end=1e-8 --set time.output_interval=1e-8";
-  for (const auto& [env, expected] :
-       {std::pair<std::string, std::string>{"env -u OMP_WAIT_POLICY", "PASSIVE"},
-        {"env OMP_WAIT_POLICY=active", "active"}}) {
-    const auto r = run(args, env);
+  struct Expected {
+    std::string env, policy, spin;
+  };
+  for (const Expected& e : {Expected{"env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT", "PASSIVE", "300"},
+                            Expected{"env -u OMP_WAIT_POLICY GOMP_SPINCOUNT=5000", "PASSIVE", "5000"},
+                            Expected{"env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=active", "active", ""}}) {
+    const auto r = run(args, e.env);
     ASSERT_EQ(r.code, 0) << r.err;
     const auto run_json = nlohmann::json::parse(slurp(dir_ / "o/run.json"));
-    EXPECT_EQ(run_json.value("omp_wait_policy", ""), expected) << env;
+    EXPECT_EQ(run_json.value("omp_wait_policy", ""), e.policy) << e.env;
+    EXPECT_EQ(run_json.value("gomp_spincount", ""), e.spin) << e.env;
   }
 }
 

@@ -238,8 +238,8 @@ Schema<Case> makeCaseSchema() {
       "Verlet skin as a fraction of the kernel support: the cell search builds candidate lists out to "
       "support x (1 + skin) and runs again only when a particle has moved half the skin; each step filters "
       "them (speed only: the lists, and so every result, are the same for any skin; 0: the cell search "
-      "every step; 0.05 measured fastest on the dam breaks, x1.4-1.5, at +40 % memory in 3D: "
-      "docs/performance.md)",
+      "every step, and half the list memory; 0.05 measured fastest on the dam breaks, x1.4-1.5; 0.2 on "
+      "the 2D impact, whose splash crosses a thin skin in a few steps: docs/performance.md)",
       0, 1);
   s.boolean(
       "numerics.skip_idle", [](C& c) -> bool& { return c.numerics.skip_idle; },

@@ -1,15 +1,19 @@
 #pragma once
-// Cell-linked list with a counting sort into cell order, and compact per-particle neighbour lists
-// (fixed stride, canonical order: ascending index) for the current positions at every update. Fluid
-// particles see fluid and wall neighbours; wall particles see fluid neighbours only, unless wall-wall
-// pairs are requested (conducting substrate).
+// Cell-linked list with a counting sort into cell order, and packed per-particle neighbour lists
+// (canonical order: ascending index) for the current positions at every update. Fluid particles see
+// fluid and wall neighbours; wall particles see fluid neighbours only, unless wall-wall pairs are
+// requested (conducting substrate).
 // With a skin (setSkin, numerics.neighbour_skin; Verlet 1967) the cell search runs only now and then:
 // it builds candidate lists out to support + skin, and each update filters them to the pairs closer
 // than the support. The candidates hold every such pair as long as no particle has moved more than
 // skin/2 since they were built (then no pair has closed by more than the skin); past that, or when the
 // particles' order, retirement or the wall-wall setting changed, the cell search runs again. The
 // filtered lists are the lists the cell search would give, in the same order, so no result depends on
-// the skin or on when the candidates were built.
+// the skin or on when the candidates were built. Without a skin there are no candidates: the cell
+// search writes the lists, at half the memory (the trade is measured in docs/performance.md).
+// Lists are stored in blocks of PackedLists::kBlock particles, each block's lists packed in one array
+// that keeps its capacity between updates: memory follows the pairs (a deep wall particle's empty list
+// costs only its offset and count), and an update allocates nothing once the blocks have grown.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -20,6 +24,37 @@
 #include "neighbour/CellGrid.h"
 
 namespace splat {
+
+/// Per-particle index lists packed block by block: particle i's list is
+/// block[i / kBlock][start[i] .. start[i] + count[i]).
+struct PackedLists {
+  static constexpr long kBlock = 256;  ///< particles per block (and per unit of parallel work)
+  std::vector<std::vector<std::uint32_t>> block;
+  std::vector<std::uint32_t> start;
+  std::vector<int> count;
+
+  /// Room for n particles' lists; the blocks keep their capacity.
+  long resize(long n) {
+    const long nblocks = (n + kBlock - 1) / kBlock;
+    start.resize(n);
+    count.resize(n);
+    if (static_cast<long>(block.size()) < nblocks) block.resize(nblocks);
+    return nblocks;
+  }
+  const std::uint32_t* of(std::size_t i) const { return block[i / kBlock].data() + start[i]; }
+  /// Appends j to a block, growing it by a quarter when full (a vector's own doubling would leave up to
+  /// half of a block unused).
+  static void append(std::vector<std::uint32_t>& b, std::uint32_t j) {
+    if (b.size() == b.capacity()) b.reserve(b.size() + b.size() / 4 + 256);
+    b.push_back(j);
+  }
+  /// Bytes held: the blocks' capacity, offsets and counts.
+  double bytes() const {
+    double b = static_cast<double>(start.capacity() * sizeof(std::uint32_t) + count.capacity() * sizeof(int));
+    for (const auto& v : block) b += static_cast<double>(v.capacity() * sizeof(std::uint32_t));
+    return b;
+  }
+};
 
 template <int D>
 class NeighbourSearch {
@@ -63,29 +98,31 @@ class NeighbourSearch {
     countingSort(cell_, grid.cellCount(), nf, n, wall_start_, wall_sorted_);
   }
 
-  /// Builds the neighbour lists of all particles for the current positions out to grid.support()
+  /// Builds the candidate lists of all particles for the current positions out to grid.support()
   /// (after sortIntoCells(ps, grid)). Each list is in canonical order, ascending particle index (fluid
   /// before wall), whatever the cell size or scan order: every pair sum then adds its terms in an
   /// order that depends on the particles alone, so a change to the search never changes a result. A
   /// retired fluid particle (ParticleSet::retired) has an empty list and is in none.
-  void buildLists(const ParticleSet<D>& ps, const CellGrid<D>& grid, std::vector<std::uint32_t>& list,
-                  std::vector<int>& count, int& stride) {
+  void buildLists(const ParticleSet<D>& ps, const CellGrid<D>& grid, PackedLists& lists) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
-    count.assign(n, 0);
-    if (stride == 0) stride = D == 2 ? 48 : 160;
-    for (;;) {
-      list.resize(static_cast<std::size_t>(n) * stride);
-      int worst = 0;
-      const double s2 = grid.support() * grid.support();
-      const bool row0 = !grid.periodic(0);  // axis-0 rows contiguous (see below)
-      const int n0 = grid.cells(0);
-      const int reach = grid.cellsPerSupport();
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : worst)
-      for (long i = 0; i < n; ++i) {
+    const long nblocks = lists.resize(n);
+    constexpr long kBlock = PackedLists::kBlock;
+    const double s2 = grid.support() * grid.support();
+    const bool row0 = !grid.periodic(0);  // axis-0 rows contiguous (see below)
+    const int n0 = grid.cells(0);
+    const int reach = grid.cellsPerSupport();
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long b = 0; b < nblocks; ++b) {
+      std::vector<std::uint32_t> out;  // filled here, not in place: neighbouring blocks share cache lines
+      out.swap(lists.block[b]);
+      out.clear();
+      const long last = std::min(n, (b + 1) * kBlock);
+      for (long i = b * kBlock; i < last; ++i) {
+        lists.start[i] = static_cast<std::uint32_t>(out.size());
         const bool fluid = i < nf;
         if (fluid && ps.retired[i]) {  // out of the flow: neither sees nor is seen
-          count[i] = 0;
+          lists.count[i] = 0;
           continue;
         }
         const Vec xi = ps.x[i];
@@ -101,9 +138,9 @@ class NeighbourSearch {
             if (row0) {
               const long cell = grid.neighbourCell(ci, off);
               if (cell < 0) return;
-              const long first = cell - std::min(ci[0], reach), last = cell + std::min(n0 - 1 - ci[0], reach);
+              const long first = cell - std::min(ci[0], reach), end = cell + std::min(n0 - 1 - ci[0], reach);
               range[2 * nr] = start[first];
-              range[2 * nr + 1] = start[last + 1];
+              range[2 * nr + 1] = start[end + 1];
               ++nr;
               return;
             }
@@ -120,54 +157,45 @@ class NeighbourSearch {
         collect(fluid_start_);
         const int nr_fluid = nr;
         if (fluid || wall_wall_) collect(wall_start_);
-        std::uint32_t* out = &list[static_cast<std::size_t>(i) * stride];
-        const int cap = stride;
-        int k = 0;
         for (int r = 0; r < nr; ++r) {
           const std::uint32_t* sorted = r < nr_fluid ? fluid_sorted_.data() : wall_sorted_.data();
           for (std::uint32_t q = range[2 * r]; q < range[2 * r + 1]; ++q) {
             const std::uint32_t j = sorted[q];
             const Vec d = grid.separation(xi, ps.x[j]);
-            if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) {
-              if (k < cap) out[k] = j;
-              ++k;
-            }
+            if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) PackedLists::append(out, j);
           }
         }
-        if (k <= cap) insertionSort(out, k);
-        count[i] = k;
-        worst = std::max(worst, k);
+        lists.count[i] = static_cast<int>(out.size() - lists.start[i]);
+        insertionSort(out.data() + lists.start[i], lists.count[i]);
       }
-      if (worst <= stride) break;
-      stride = worst + worst / 4 + 1;  // grow and rebuild
+      out.swap(lists.block[b]);
     }
   }
 
-  /// The candidates filtered to the pairs closer than the support, in their (ascending) order;
-  /// particles retired since the candidates were built drop out.
+  /// The candidates filtered to the pairs closer than the support, in their (ascending) order.
+  /// (Retired particles need no test: a retirement since the candidates were built rebuilds them.)
   void filterCandidates(const ParticleSet<D>& ps) {
     const long n = static_cast<long>(ps.size());
-    const long nf = static_cast<long>(ps.fluidCount());
-    if (stride_ < cand_stride_) stride_ = cand_stride_;  // a list is never longer than its candidates
-    list_.resize(static_cast<std::size_t>(n) * stride_);
-    count_.resize(n);
+    const long nblocks = list_.resize(n);
+    constexpr long kBlock = PackedLists::kBlock;
     const double s2 = grid_.support() * grid_.support();
-#pragma omp parallel for schedule(dynamic, 256)
-    for (long i = 0; i < n; ++i) {
-      if (i < nf && ps.retired[i]) {
-        count_[i] = 0;
-        continue;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long b = 0; b < nblocks; ++b) {
+      std::vector<std::uint32_t> out;  // filled here, not in place: neighbouring blocks share cache lines
+      out.swap(list_.block[b]);
+      out.clear();
+      const long last = std::min(n, (b + 1) * kBlock);
+      for (long i = b * kBlock; i < last; ++i) {
+        list_.start[i] = static_cast<std::uint32_t>(out.size());
+        const Vec xi = ps.x[i];
+        const std::uint32_t* c = cand_.of(i);
+        for (int q = 0; q < cand_.count[i]; ++q) {
+          const std::uint32_t j = c[q];
+          if (grid_.separation(xi, ps.x[j]).squaredNorm() < s2) PackedLists::append(out, j);
+        }
+        list_.count[i] = static_cast<int>(out.size() - list_.start[i]);
       }
-      const Vec xi = ps.x[i];
-      const std::uint32_t* c = &cand_[static_cast<std::size_t>(i) * cand_stride_];
-      std::uint32_t* out = &list_[static_cast<std::size_t>(i) * stride_];
-      int k = 0;
-      for (int q = 0; q < cand_count_[i]; ++q) {
-        const std::uint32_t j = c[q];
-        if (static_cast<long>(j) < nf && ps.retired[j]) continue;
-        if (grid_.separation(xi, ps.x[j]).squaredNorm() < s2) out[k++] = j;
-      }
-      count_[i] = k;
+      out.swap(list_.block[b]);
     }
   }
 
@@ -206,7 +234,9 @@ class NeighbourSearch {
     const double skin = usableSkin();
     if (skin <= 0.0) {
       sortIntoCells(ps, grid_);
-      buildLists(ps, grid_, list_, count_, stride_);
+      buildLists(ps, grid_, list_);
+      if (built_skin_ > 0.0) cand_ = PackedLists{};  // no candidates without a skin: free them
+      built_skin_ = 0.0;
       ++searches_;
       return;
     }
@@ -218,7 +248,7 @@ class NeighbourSearch {
     CellGrid<D> wide = gridWithPeriods(grid_.support() + skin);
     wide.setCellsPerSupport(grid_.cellsPerSupport());
     sortIntoCells(ps, wide);
-    buildLists(ps, wide, cand_, cand_count_, cand_stride_);
+    buildLists(ps, wide, cand_);
     ref_x_ = ps.x;
     ref_id_ = ps.id;
     ref_retired_ = ps.retired;
@@ -228,12 +258,14 @@ class NeighbourSearch {
     ++searches_;
   }
 
-  int count(std::size_t i) const { return count_[i]; }
-  const std::uint32_t* neighbours(std::size_t i) const { return &list_[i * stride_]; }
+  int count(std::size_t i) const { return list_.count[i]; }
+  const std::uint32_t* neighbours(std::size_t i) const { return list_.of(i); }
+  /// The candidates the lists were filtered from (with a skin; else the lists themselves).
+  int candidateCount(std::size_t i) const { return built_skin_ > 0.0 ? cand_.count[i] : list_.count[i]; }
   /// Ordered pairs stored (sum of list lengths).
   double pairCount(std::size_t first, std::size_t last) const {
     double s = 0;
-    for (std::size_t i = first; i < last; ++i) s += count_[i];
+    for (std::size_t i = first; i < last; ++i) s += list_.count[i];
     return s;
   }
 
@@ -256,11 +288,14 @@ class NeighbourSearch {
     return order;
   }
 
+  /// The search's memory per particle: the lists and, with a skin, the candidates (their blocks'
+  /// capacity, offsets and counts), each particle's cell, the sorted cell arrays, and the positions, ids
+  /// and retirement the candidates were built for.
   double bytesPerParticle() const {
-    const double lists = stride_ * sizeof(std::uint32_t) + sizeof(int) + 2 * sizeof(std::uint32_t);
-    if (usableSkin() <= 0.0) return lists;
-    return lists + cand_stride_ * sizeof(std::uint32_t) + sizeof(int) + sizeof(Vec) + sizeof(std::int64_t) +
-           1;
+    const double n = std::max<double>(1.0, static_cast<double>(list_.start.size()));
+    double per = (list_.bytes() + cand_.bytes()) / n + 3 * sizeof(std::uint32_t);
+    if (built_skin_ > 0.0) per += sizeof(Vec) + sizeof(std::int64_t) + 1;
+    return per;
   }
 
  private:
@@ -322,9 +357,7 @@ class NeighbourSearch {
   bool wall_wall_ = false;
   double skin_ = 0.0;
   // The candidate lists (skin > 0) and the particles they were built for.
-  int cand_stride_ = 0;
-  std::vector<int> cand_count_;
-  std::vector<std::uint32_t> cand_;
+  PackedLists cand_;
   std::vector<Vec> ref_x_;
   std::vector<std::int64_t> ref_id_;
   std::vector<std::uint8_t> ref_retired_;
@@ -333,9 +366,7 @@ class NeighbourSearch {
   long searches_ = 0, reuses_ = 0;
   std::vector<std::uint32_t> cell_;
   std::vector<std::uint32_t> fluid_start_, fluid_sorted_, wall_start_, wall_sorted_;
-  int stride_ = 0;
-  std::vector<int> count_;
-  std::vector<std::uint32_t> list_;
+  PackedLists list_;  ///< the neighbour lists, closer than the support
 };
 
 }  // namespace splat
