@@ -48,6 +48,27 @@ struct PackedLists {
     if (b.size() == b.capacity()) b.reserve(b.size() + b.size() / 4 + 256);
     b.push_back(j);
   }
+  /// Fills the lists of n particles: list(i, out) appends particle i's entries to its block's array
+  /// `out`. Blocks are shared out over the threads; each is filled in a local vector swapped in and out,
+  /// since neighbouring blocks' vector headers share cache lines (filled in place, they cost 7 % at 2
+  /// threads).
+  template <class List>
+  void fill(long n, List&& list) {
+    const long nblocks = resize(n);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long b = 0; b < nblocks; ++b) {
+      std::vector<std::uint32_t> out;
+      out.swap(block[b]);
+      out.clear();
+      const long last = std::min(n, (b + 1) * kBlock);
+      for (long i = b * kBlock; i < last; ++i) {
+        start[i] = static_cast<std::uint32_t>(out.size());
+        list(i, out);
+        count[i] = static_cast<int>(out.size() - start[i]);
+      }
+      out.swap(block[b]);
+    }
+  }
   /// Bytes held: the blocks' capacity, offsets and counts.
   double bytes() const {
     double b = static_cast<double>(start.capacity() * sizeof(std::uint32_t) + count.capacity() * sizeof(int));
@@ -106,97 +127,68 @@ class NeighbourSearch {
   void buildLists(const ParticleSet<D>& ps, const CellGrid<D>& grid, PackedLists& lists) {
     const long n = static_cast<long>(ps.size());
     const long nf = static_cast<long>(ps.fluidCount());
-    const long nblocks = lists.resize(n);
-    constexpr long kBlock = PackedLists::kBlock;
     const double s2 = grid.support() * grid.support();
     const bool row0 = !grid.periodic(0);  // axis-0 rows contiguous (see below)
     const int n0 = grid.cells(0);
     const int reach = grid.cellsPerSupport();
-#pragma omp parallel for schedule(dynamic, 1)
-    for (long b = 0; b < nblocks; ++b) {
-      std::vector<std::uint32_t> out;  // filled here, not in place: neighbouring blocks share cache lines
-      out.swap(lists.block[b]);
-      out.clear();
-      const long last = std::min(n, (b + 1) * kBlock);
-      for (long i = b * kBlock; i < last; ++i) {
-        lists.start[i] = static_cast<std::uint32_t>(out.size());
-        const bool fluid = i < nf;
-        if (fluid && ps.retired[i]) {  // out of the flow: neither sees nor is seen
-          lists.count[i] = 0;
-          continue;
-        }
-        const Vec xi = ps.x[i];
-        const auto ci = grid.coords(xi);
-        // The ranges of the sorted arrays to scan: rows of cells along axis 0 are consecutive, so
-        // one range per row ((2 reach + 1)^(D-1) rows) unless axis 0 is periodic (then one per
-        // cell). Fluid ranges first, then wall ranges: in a list of particles kept in cell order
-        // that is already ascending, and the sort below has little to do.
-        std::array<std::uint32_t, 2 * kMaxRanges> range;
-        int nr = 0;
-        auto collect = [&](const std::vector<std::uint32_t>& start) {
-          forEachRow(reach, [&](const std::array<int, D>& off) {
-            if (row0) {
-              const long cell = grid.neighbourCell(ci, off);
-              if (cell < 0) return;
-              const long first = cell - std::min(ci[0], reach), end = cell + std::min(n0 - 1 - ci[0], reach);
-              range[2 * nr] = start[first];
-              range[2 * nr + 1] = start[end + 1];
-              ++nr;
-              return;
-            }
-            std::array<int, D> o = off;
-            for (o[0] = -reach; o[0] <= reach; ++o[0]) {
-              const long cell = grid.neighbourCell(ci, o);
-              if (cell < 0) continue;
-              range[2 * nr] = start[cell];
-              range[2 * nr + 1] = start[cell + 1];
-              ++nr;
-            }
-          });
-        };
-        collect(fluid_start_);
-        const int nr_fluid = nr;
-        if (fluid || wall_wall_) collect(wall_start_);
-        for (int r = 0; r < nr; ++r) {
-          const std::uint32_t* sorted = r < nr_fluid ? fluid_sorted_.data() : wall_sorted_.data();
-          for (std::uint32_t q = range[2 * r]; q < range[2 * r + 1]; ++q) {
-            const std::uint32_t j = sorted[q];
-            const Vec d = grid.separation(xi, ps.x[j]);
-            if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) PackedLists::append(out, j);
+    lists.fill(n, [&](long i, std::vector<std::uint32_t>& out) {
+      const bool fluid = i < nf;
+      if (fluid && ps.retired[i]) return;  // out of the flow: neither sees nor is seen
+      const Vec xi = ps.x[i];
+      const auto ci = grid.coords(xi);
+      // The ranges of the sorted arrays to scan: rows of cells along axis 0 are consecutive, so
+      // one range per row ((2 reach + 1)^(D-1) rows) unless axis 0 is periodic (then one per
+      // cell). Fluid ranges first, then wall ranges: in a list of particles kept in cell order
+      // that is already ascending, and the sort below has little to do.
+      std::array<std::uint32_t, 2 * kMaxRanges> range;
+      int nr = 0;
+      auto collect = [&](const std::vector<std::uint32_t>& start) {
+        forEachRow(reach, [&](const std::array<int, D>& off) {
+          if (row0) {
+            const long cell = grid.neighbourCell(ci, off);
+            if (cell < 0) return;
+            const long first = cell - std::min(ci[0], reach), end = cell + std::min(n0 - 1 - ci[0], reach);
+            range[2 * nr] = start[first];
+            range[2 * nr + 1] = start[end + 1];
+            ++nr;
+            return;
           }
+          std::array<int, D> o = off;
+          for (o[0] = -reach; o[0] <= reach; ++o[0]) {
+            const long cell = grid.neighbourCell(ci, o);
+            if (cell < 0) continue;
+            range[2 * nr] = start[cell];
+            range[2 * nr + 1] = start[cell + 1];
+            ++nr;
+          }
+        });
+      };
+      collect(fluid_start_);
+      const int nr_fluid = nr;
+      if (fluid || wall_wall_) collect(wall_start_);
+      for (int r = 0; r < nr; ++r) {
+        const std::uint32_t* sorted = r < nr_fluid ? fluid_sorted_.data() : wall_sorted_.data();
+        for (std::uint32_t q = range[2 * r]; q < range[2 * r + 1]; ++q) {
+          const std::uint32_t j = sorted[q];
+          const Vec d = grid.separation(xi, ps.x[j]);
+          if (d.squaredNorm() < s2 && j != static_cast<std::uint32_t>(i)) PackedLists::append(out, j);
         }
-        lists.count[i] = static_cast<int>(out.size() - lists.start[i]);
-        insertionSort(out.data() + lists.start[i], lists.count[i]);
       }
-      out.swap(lists.block[b]);
-    }
+      const std::size_t first = lists.start[i];
+      insertionSort(out.data() + first, static_cast<int>(out.size() - first));
+    });
   }
 
   /// The candidates filtered to the pairs closer than the support, in their (ascending) order.
   /// (Retired particles need no test: a retirement since the candidates were built rebuilds them.)
   void filterCandidates(const ParticleSet<D>& ps) {
-    const long n = static_cast<long>(ps.size());
-    const long nblocks = list_.resize(n);
-    constexpr long kBlock = PackedLists::kBlock;
     const double s2 = grid_.support() * grid_.support();
-#pragma omp parallel for schedule(dynamic, 1)
-    for (long b = 0; b < nblocks; ++b) {
-      std::vector<std::uint32_t> out;  // filled here, not in place: neighbouring blocks share cache lines
-      out.swap(list_.block[b]);
-      out.clear();
-      const long last = std::min(n, (b + 1) * kBlock);
-      for (long i = b * kBlock; i < last; ++i) {
-        list_.start[i] = static_cast<std::uint32_t>(out.size());
-        const Vec xi = ps.x[i];
-        const std::uint32_t* c = cand_.of(i);
-        for (int q = 0; q < cand_.count[i]; ++q) {
-          const std::uint32_t j = c[q];
-          if (grid_.separation(xi, ps.x[j]).squaredNorm() < s2) PackedLists::append(out, j);
-        }
-        list_.count[i] = static_cast<int>(out.size() - list_.start[i]);
-      }
-      out.swap(list_.block[b]);
-    }
+    list_.fill(static_cast<long>(ps.size()), [&](long i, std::vector<std::uint32_t>& out) {
+      const Vec xi = ps.x[i];
+      const std::uint32_t* c = cand_.of(i);
+      for (int q = 0; q < cand_.count[i]; ++q)
+        if (grid_.separation(xi, ps.x[c[q]]).squaredNorm() < s2) PackedLists::append(out, c[q]);
+    });
   }
 
   /// The skin, shrunk where a periodic axis holds too few wide cells for the scan to see each cell once
