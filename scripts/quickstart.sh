@@ -5,9 +5,8 @@
 # Usage: bash scripts/quickstart.sh [CASE.toml] ; re-running replaces that case's previous output.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# OpenMP threads wait passively: spinning threads at the ~14 barriers of a step slow a shared or
-# oversubscribed machine (parallel tests) several-fold (docs/performance.md).
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+# OpenMP waiting: splatsph itself picks passive waiting after a short spin (GOMP_SPINCOUNT=300) unless
+# OMP_WAIT_POLICY or GOMP_SPINCOUNT is set (solver/cli/main.cpp, docs/performance.md).
 bash scripts/setup.sh
 build=${SPLAT_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -146,5 +146,30 @@ TEST(ContinuumSurfaceForce, DISABLED_ConvergenceSurvey) {
               std::log2(std::abs(period[0] / period[1])), std::log2(std::abs(period[1] / period[2])));
 }
 
+// Characterisation (issue 13, item 3), run by hand: the 3D Laplace pressure of a 15 um drop at dx = 3,
+// 1.5 and 0.75 um (5, 10 and 20 spacings; 524, 4,189 and 33,510 particles), with the observed order where
+// the errors shrink. docs/validation.md has the numbers.
+//   build/bin/splat_csf_physics_tests --gtest_also_run_disabled_tests --gtest_filter='*ConvergenceSurvey3D*'
+TEST(ContinuumSurfaceForce, DISABLED_ConvergenceSurvey3D) {
+  const double dxs[3] = {3e-6, 1.5e-6, 0.75e-6};
+  double laplace[3];
+  for (int k = 0; k < 3; ++k) {
+    Case c = csfCase();
+    c.dimension = 3;
+    c.numerics.spacing = dxs[k];
+    const CalibrationSettings s = settings();
+    const LaplaceSample d = measureStaticDrop(c, 15e-6, s.target_sigma, s);
+    const double want = 2 * s.target_sigma / d.radius;
+    laplace[k] = (d.pressure - want) / want;
+    std::printf(
+        "dx = %.2f um: Laplace 3D R = %.2f um, p_in = %.0f Pa, 2 sigma/R = %.0f Pa, %+.2f %% (fluctuation "
+        "+- %.2f %%)\n",
+        dxs[k] * 1e6, d.radius * 1e6, d.pressure, want, 100 * laplace[k], 100 * d.spread / want);
+    std::fflush(stdout);
+  }
+  std::printf("observed order: Laplace 3D %.2f, %.2f\n", std::log2(std::abs(laplace[0] / laplace[1])),
+              std::log2(std::abs(laplace[1] / laplace[2])));
+}
+
 }  // namespace
 }  // namespace splat

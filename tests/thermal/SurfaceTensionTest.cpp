@@ -68,5 +68,41 @@ TEST(SurfaceTension, LaplacePressureWithin10PercentAfterCalibration2D) {
   EXPECT_LT(drop.error, 0.10 * want);
 }
 
+// Characterisation (issue 13, item 3), run by hand: the same drop (R = 19.5 um, 13 spacings at 1.5 um)
+// with the shipped relation at dx = 3, 1.5 and 0.75 um, the strength from the relation's C(dx) and p0
+// scaled with the strength as above: how the calibration carries to other resolutions, with the observed
+// order where the errors shrink. docs/validation.md has the numbers.
+//   build/bin/splat_surface_physics_tests --gtest_also_run_disabled_tests
+//   --gtest_filter='*ConvergenceSurvey*'
+TEST(SurfaceTension, DISABLED_ConvergenceSurvey2D) {
+  const double dxs[3] = {3e-6, 1.5e-6, 0.75e-6};
+  double err[3];
+  for (int k = 0; k < 3; ++k) {
+    Case c = thermal::surfaceDropCase(SurfaceTensionModel::PairwiseCosine, 2, dxs[k]);
+    c.physics.calibration_file = "calibration/pairwise-cosine.toml";
+    const CalibrationRelation rel = findRelation(c, calibrationPath(c));
+    const auto [p0, slope] = thermal::relationFit(rel);
+    (void)slope;
+    CalibrationSettings s;
+    s.target_sigma = 0.45;
+    s.sound_speed = 60;
+    s.settle_times = 4;
+    s.average_times = 2;
+    s.realisations = 3;
+    const double strength = s.target_sigma / rel.sigmaPerStrengthAt(dxs[k]);
+    const LaplaceSample drop = measureStaticDrop(c, 19.5e-6, strength, s);
+    const double dp = drop.pressure - p0 * strength / rel.strength;
+    const double want = s.target_sigma / drop.radius;
+    err[k] = (dp - want) / want;
+    std::printf(
+        "dx = %.2f um: R = %.2f um, p_in - p0 = %.0f Pa vs sigma/R = %.0f Pa, %+.1f %% (+- %.1f %% between "
+        "realisations), %ld steps\n",
+        dxs[k] * 1e6, drop.radius * 1e6, dp, want, 100 * err[k], 100 * drop.error / want, drop.steps);
+    std::fflush(stdout);
+  }
+  std::printf("observed order: %.2f, %.2f\n", std::log2(std::abs(err[0] / err[1])),
+              std::log2(std::abs(err[1] / err[2])));
+}
+
 }  // namespace
 }  // namespace splat
