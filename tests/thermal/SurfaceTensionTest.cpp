@@ -36,6 +36,18 @@
 namespace splat {
 namespace {
 
+/// The static drop's settings: sigma = 0.45 N/m, c0 = 60 m/s, settled 4 capillary times, averaged over
+/// 2 more, 3 realisations (why: the head of this file).
+CalibrationSettings laplaceSettings() {
+  CalibrationSettings s;
+  s.target_sigma = 0.45;
+  s.sound_speed = 60;
+  s.settle_times = 4;
+  s.average_times = 2;
+  s.realisations = 3;
+  return s;
+}
+
 TEST(SurfaceTension, LaplacePressureWithin10PercentAfterCalibration2D) {
   Case c = thermal::surfaceDropCase(SurfaceTensionModel::PairwiseCosine, 2, 1.5e-6);
   c.physics.calibration_file = "calibration/pairwise-cosine.toml";  // relative to the case
@@ -44,12 +56,7 @@ TEST(SurfaceTension, LaplacePressureWithin10PercentAfterCalibration2D) {
   const auto [p0, slope] = thermal::relationFit(rel);  // at the relation's strength
   EXPECT_NEAR(slope / rel.strength, rel.sigma_per_strength, 1e-6 * rel.sigma_per_strength);
 
-  CalibrationSettings s;
-  s.target_sigma = 0.45;
-  s.sound_speed = 60;
-  s.settle_times = 4;
-  s.average_times = 2;
-  s.realisations = 3;
+  const CalibrationSettings s = laplaceSettings();
   const double strength = s.target_sigma / rel.sigmaPerStrengthAt(c.numerics.spacing);
   const LaplaceSample drop = measureStaticDrop(c, 13 * c.numerics.spacing, strength, s);
   const double dp = drop.pressure - p0 * strength / rel.strength;
@@ -83,12 +90,7 @@ TEST(SurfaceTension, DISABLED_ConvergenceSurvey2D) {
     const CalibrationRelation rel = findRelation(c, calibrationPath(c));
     const auto [p0, slope] = thermal::relationFit(rel);
     (void)slope;
-    CalibrationSettings s;
-    s.target_sigma = 0.45;
-    s.sound_speed = 60;
-    s.settle_times = 4;
-    s.average_times = 2;
-    s.realisations = 3;
+    const CalibrationSettings s = laplaceSettings();
     const double strength = s.target_sigma / rel.sigmaPerStrengthAt(dxs[k]);
     const LaplaceSample drop = measureStaticDrop(c, 19.5e-6, strength, s);
     const double dp = drop.pressure - p0 * strength / rel.strength;
