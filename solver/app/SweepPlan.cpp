@@ -11,6 +11,7 @@
 
 #include "Checkpoint.h"
 #include "JsonFile.h"
+#include "OpenMpWaiting.h"
 #include "common/Error.h"
 #include "common/StateArchive.h"
 
@@ -201,8 +202,8 @@ std::string slurmScript(const SlurmSpec& s) {
   for (const auto& opt : s.options) o << "#SBATCH " << opt << "\n";
   o << "set -euo pipefail\n"
     << "export OMP_NUM_THREADS=\"${SLURM_CPUS_PER_TASK:-" << s.cpus_per_task << "}\"\n"
-    << "export OMP_WAIT_POLICY=PASSIVE\n"
-    << "export GOMP_SPINCOUNT=\"${GOMP_SPINCOUNT:-300}\"\n"  // as splatsph itself (main.cpp)
+    << "export OMP_WAIT_POLICY=" << kDefaultWaitPolicy << "\n"  // as splatsph itself (OpenMpWaiting.h)
+    << "export GOMP_SPINCOUNT=\"${GOMP_SPINCOUNT:-" << kDefaultSpinCount << "}\"\n"
     << "exec";
   for (const auto& a : s.task_command)
     o << " " << (a == "$SLURM_ARRAY_TASK_ID" || a == "$OMP_NUM_THREADS" ? "\"" + a + "\"" : shellQuote(a));

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "Commands.h"
+#include "OpenMpWaiting.h"
 #include "RunFolder.h"
 #include "common/Error.h"
 
@@ -21,13 +22,12 @@ int main(int argc, char** argv) {
   // OpenMP threads that spin at each of a step's ~14 barriers burn a core that another process (or a
   // descheduled partner thread) needs: 8x to 50x slower on a loaded 2-core machine. Threads that sleep
   // at once pay a wake-up at every barrier: the 2D reference case gains nothing from a second thread.
-  // A short spin (GOMP_SPINCOUNT=300) first takes 22 % off the 2D reference case at 2 threads on an
-  // idle machine and costs 15 % when another process holds a core (docs/performance.md). libgomp reads
-  // these when it loads, before main, so unless the user chose a policy the solver re-executes itself
-  // with OMP_WAIT_POLICY=PASSIVE and, unless set, GOMP_SPINCOUNT=300 (run.json records both).
+  // A short spin first (OpenMpWaiting.h). libgomp reads these when it loads, before main, so unless the
+  // user chose a policy the solver re-executes itself with OMP_WAIT_POLICY=PASSIVE and, unless set,
+  // GOMP_SPINCOUNT=300 (run.json records both).
   if (!std::getenv("OMP_WAIT_POLICY")) {
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
-    if (!std::getenv("GOMP_SPINCOUNT")) setenv("GOMP_SPINCOUNT", "300", 1);
+    setenv("OMP_WAIT_POLICY", kDefaultWaitPolicy, 1);
+    if (!std::getenv("GOMP_SPINCOUNT")) setenv("GOMP_SPINCOUNT", kDefaultSpinCount, 1);
     execv("/proc/self/exe", argv);  // returns only on failure: go on with the default policy
   }
   CLI::App app{"SplatSPH: SPH simulation of molten droplet impact, spreading and solidification"};

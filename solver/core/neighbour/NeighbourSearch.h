@@ -227,7 +227,6 @@ class NeighbourSearch {
     if (skin <= 0.0) {
       sortIntoCells(ps, grid_);
       buildLists(ps, grid_, list_);
-      if (built_skin_ > 0.0) cand_ = PackedLists{};  // no candidates without a skin: free them
       built_skin_ = 0.0;
       ++searches_;
       return;
