@@ -3,6 +3,7 @@
 splat_gtest(splat_thermal_unit_tests LABEL unit SOURCES
   EnthalpyRuleTest.cpp
   PairFormulaTest.cpp
+  SkinLedgerTest.cpp
 )
 
 splat_gtest(splat_thermal_physics_tests LABEL physics ENVIRONMENT OMP_WAIT_POLICY=PASSIVE SOURCES

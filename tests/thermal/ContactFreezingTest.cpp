@@ -24,6 +24,7 @@
 #include "../core/CoherentNumerics.h"
 #include "../core/KernelDispatch.h"
 #include "ThermalScenes.h"
+#include "physics/phase/EnthalpyRule.h"
 
 namespace splat::thermal {
 namespace {
@@ -145,6 +146,62 @@ TEST(ContactFreezing, SlidingLayerFollowsNeumannWithSkinThatStays) {
     EXPECT_LT(r.moving[n], 0.10) << "sample " << n << ": the solid must stay where it formed";
   }
   EXPECT_LT(r.budget, 0.01);
+}
+
+// A film one particle thick sliding over a long cold substrate (issue 11, the 3D net's finding;
+// physics/phase/SkinLedger.h): each particle banks its deficit over the many cells it passes, so no cell
+// fills to a particle's worth. Without the ledger the particles stayed at the liquidus while the skins'
+// solid grew past the film's mass (measured before it, 2026-12-22: the skins held 1.64 times the film's
+// mass at 2 us and 2.05 at 5 us, when 7 of the 8 particles were solid, and the diagnostics' solid fraction
+// was capped at 1 from 2 us; with it: skins 0.78 at 1 us, every particle solid from 2 us, skins 0). The
+// Neumann front passes
+// the film's 1.5 um at 1.6 us, so by 5 us it must be solid, and at every sample the skins may hold no
+// more solid than the particles that gave it have liquid.
+TEST(ContactFreezing, ThinFilmBanksNoMoreSolidThanItsMass) {
+  Case c = slidingCase(ContactFreezing::Skin);
+  FluidBox film;
+  film.min = {-150e-6, 0, 0};
+  film.max = {-150e-6 + 8 * kDx, 0, kDx};  // 8 particles, one row
+  film.temperature = kTliquid;
+  film.velocity = {kSpeed, 0, 0};
+  c.fluid_boxes.push_back(film);
+  c.substrate.enabled = true;
+  c.substrate.thermal = SubstrateThermal::Isothermal;
+  c.substrate.temperature = kTwall;
+  c.substrate.length = 400e-6;
+  splat::testing::withCaseKernel<2>(c, [&](auto k) {
+    using K = decltype(k);
+    Scene<2> scene = buildScene<2>(
+        c, [&](double r) { return k.W(r); }, k.support());
+    SphSolver<2, K> sim(c, std::move(scene));
+    const auto& ps = sim.particles();
+    ASSERT_EQ(ps.fluidCount(), 8u);
+    const int skin = ps.fields.find("FrozenSkin"), phase = ps.fields.find("Phase");
+    ASSERT_GE(skin, 0);
+    for (double t : {1e-6, 2e-6, 3e-6, 4e-6, 5e-6}) {
+      runTo(sim, t);
+      double skin_mass = 0.0, unfrozen_mass = 0.0, solid_mass = 0.0, mass = 0.0;
+      for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j)
+        skin_mass += ps.fields.values(skin)[j] * kDx * c.material.density;
+      for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+        mass += ps.m[i];
+        if (ps.fields.values(phase)[i] == static_cast<double>(Phase::Solid))
+          solid_mass += ps.m[i];
+        else
+          unfrozen_mass += ps.m[i];
+      }
+      const Diagnostics d = sim.diagnostics();
+      std::printf("  t = %.0f us: solid particles %.3f of the film, skins %.3f, diagnostics' solid %.3f\n",
+                  1e6 * t, solid_mass / mass, skin_mass / mass, d.solid_fraction);
+      EXPECT_LE(skin_mass, unfrozen_mass + 1e-9 * mass)
+          << "t = " << t << ": the skins hold more than was liquid";
+      // 1e-3: the exported skin is the one the forces saw, half a step before the diagnostics
+      EXPECT_NEAR(d.solid_fraction, (solid_mass + skin_mass) / mass, 1e-3) << "t = " << t;
+    }
+    for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+      EXPECT_EQ(ps.fields.values(phase)[i], static_cast<double>(Phase::Solid))
+          << "particle " << i << " at 5 us";
+  });
 }
 
 TEST(ContactFreezing, DISABLED_Survey) {

@@ -19,7 +19,10 @@
 // takes the skin (u -= E_c / m) and stops there for good (anchored: particles.frozen, velocity 0 and its
 // kinetic energy to heat as for any freezing; released only if it melts completely). The cell's frozen
 // layer then reaches that particle's top, and the particles less than dx above it are the cell's contact
-// particles: the next skin banks in the same cell, so the front stays in the cell row after row. Energy:
+// particles: the next skin banks in the same cell, so the front stays in the cell row after row. Mass:
+// each skin records who gave it (SkinLedger.h); a particle banks at most its own mass's worth, m L, then
+// hands its shares to the liquid over their cells or, where none has room, stops, solid, and takes them
+// back (handOver, stop). Energy:
 // the skins' deficit counts in Diagnostics.internal_energy and their solid mass in solid_fraction, so the
 // budget stays closed. Exported: "FrozenSkin" on the substrate's top row, the skin thickness
 // E_c / (rho0 L dx^(D-1)), m.
@@ -28,12 +31,14 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "physics/PhysicsModel.h"
 #include "physics/heat/ThermalFields.h"
 #include "physics/phase/EnthalpyRule.h"
+#include "physics/phase/SkinLedger.h"
 #include "scene/SubstrateSlab.h"
 
 namespace splat {
@@ -65,12 +70,17 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     for (int a = 0; a < D - 1; ++a) cells *= static_cast<std::size_t>(n_[a]);
     skin_.assign(cells, 0.0);
     top_.assign(cells, 0.0);
+    ledger_.reset(cells, ps.fluidCount());
+    for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+      if (ps.id[i] < 0 || static_cast<std::size_t>(ps.id[i]) >= ps.fluidCount())
+        throw std::logic_error("FrozenSkin: fluid particle ids must be 0 .. fluid count - 1");
     rho0_ = ctx.eos.rho0();
     cell_mass_ = rho0_ * std::pow(dx_, D);  // a lattice particle's mass
   }
 
   /// After the energy kick (this model comes after EnergyEquation): bank the contact particles'
-  /// deficit below the liquidus, then hand full skins to the particle over them.
+  /// deficit below the liquidus, hand full skins to the particle over them, and stop the particles
+  /// whose banked share reached their own mass (SkinLedger.h).
   void kick(Context& ctx, double) override {
     auto& ps = ctx.particles;
     auto& u = ps.fields.values(f_.u);
@@ -78,17 +88,34 @@ class FrozenSkin final : public PhysicsModel<D, K> {
     const double ul = rule_.liquidusEnergy();
     const std::size_t nf = ps.fluidCount();
     bool any_full = false;
+    stopping_.clear();
+    columns_built_ = false;
     for (std::size_t i = 0; i < nf; ++i) {
       if (anc[i] != 0.0 && u[i] >= ul) anc[i] = 0.0;  // melted completely: free again
-      if (ps.frozen[i] || anc[i] != 0.0 || u[i] >= ul) continue;
+      const auto id = static_cast<std::size_t>(ps.id[i]);
+      if (ps.frozen[i] || anc[i] != 0.0) {
+        // Frozen by another rule (solid as wall, the quiescent freeze) with a share in the skins: it is
+        // solid where it is, so it takes its share back. An ejected particle keeps its share (it does
+        // not conduct, so it stays at the liquidus with the rest of its mass liquid).
+        if (!ps.retired[i] && ledger_.banked(id) > 0.0) stopping_.push_back(i);
+        continue;
+      }
+      if (u[i] >= ul) continue;
       const long c = contactCell(ps.x[i]);
       if (c < 0) continue;
-      skin_[c] += ps.m[i] * (ul - u[i]);
-      u[i] = ul;
+      const double deficit = ps.m[i] * (ul - u[i]);
+      double room = std::max(0.0, ps.m[i] * latent_ - ledger_.banked(id));  // its liquid's latent heat
+      if (deficit > room && handOver(ctx, i)) room = std::max(0.0, ps.m[i] * latent_ - ledger_.banked(id));
+      const double give = std::min(deficit, room);
+      skin_[c] += give;
+      ledger_.add(static_cast<std::size_t>(c), id, give);
+      u[i] = ul - (deficit - give) / ps.m[i];
       f_.setState(ps, i, {rule_.temperature(ul), 1.0, Phase::Liquid});  // f = 1: its solid is the skin
       any_full = any_full || skin_[c] >= anchor_ * cell_mass_ * latent_;
+      if (give < deficit || ledger_.banked(id) >= (1.0 - 1e-12) * ps.m[i] * latent_) stopping_.push_back(i);
     }
     if (any_full) anchorFullSkins(ps);
+    for (std::size_t i : stopping_) stop(ps, i);
   }
 
   void beforeForces(Context& ctx) override { exportSkin(ctx.particles); }
@@ -96,10 +123,12 @@ class FrozenSkin final : public PhysicsModel<D, K> {
   void saveState(StateArchive& a, const std::string& prefix) const override {
     a.putDoubles(prefix + "skin", skin_);
     a.putDoubles(prefix + "top", top_);
+    ledger_.save(a, prefix);
   }
   void loadState(const StateArchive& a, const std::string& prefix) override {
     a.doublesInto(prefix + "skin", skin_.data(), skin_.size());
     a.doublesInto(prefix + "top", top_.data(), top_.size());
+    ledger_.load(a, prefix);
   }
 
   void diagnostics(const Context&, Diagnostics& d) const override {
@@ -164,12 +193,87 @@ class FrozenSkin final : public PhysicsModel<D, K> {
       if (i == std::numeric_limits<std::uint32_t>::max()) continue;
       u[i] -= skin_[c] / ps.m[i] - 0.5 * ps.v[i].squaredNorm();  // its kinetic energy stays as heat
       skin_[c] = 0.0;
+      ledger_.clearCell(c);
+      if (ledger_.banked(static_cast<std::size_t>(ps.id[i])) > 0.0)
+        stopping_.push_back(i);  // its other shares
       ps.v[i].setZero();
       ps.frozen[i] = 1;
       anc[i] = 1.0;
       f_.setState(ps, i, rule_.state(u[i]));
       top_[c] = std::max(top_[c], ps.x[i][D - 1] + 0.5 * dx_);
     }
+  }
+
+  /// A contact particle that has banked (nearly) its own mass hands each of its shares to the unfrozen
+  /// particle now over that share's cell with the most room, if one has room for it; true if it handed any.
+  /// Why: at dx above the no-slip layer, a lamella's first row slides with the lamella, and its tip
+  /// particles stay in contact for the whole spreading, while on the substrate the solid of a cell comes
+  /// from the liquid over it (no slip: the contact line's liquid is laid down from the rim and freezes
+  /// where it lies). Stopping the first row at its own mass's worth froze the 2D reference case's
+  /// lamella tip at 2 us, and the lamella ramped off it. A film with no liquid to spare over its cells
+  /// (the thin 3D net, a film one particle thick) stops where it is.
+  bool handOver(Context& ctx, std::size_t i) {
+    auto& ps = ctx.particles;
+    const std::size_t id = static_cast<std::size_t>(ps.id[i]);
+    if (ledger_.banked(id) <= 0.0) return false;
+    if (!columns_built_) buildColumns(ps);
+    bool any = false;
+    for (std::uint32_t c : ledger_.cellsOf(id)) {
+      const double e = ledger_.shareOf(c, id);
+      double best_room = e;
+      std::size_t best = ps.fluidCount();
+      for (std::size_t k = column_start_[c]; k < column_start_[c + 1]; ++k) {
+        const std::size_t j = column_[k];
+        if (j == i) continue;
+        const double room = ps.m[j] * latent_ - ledger_.banked(static_cast<std::size_t>(ps.id[j]));
+        if (room >= best_room) best_room = room, best = j;
+      }
+      if (best == ps.fluidCount()) continue;
+      ledger_.transferShare(c, id, static_cast<std::size_t>(ps.id[best]));
+      any = true;
+    }
+    return any;
+  }
+
+  /// The unfrozen, unanchored fluid particles over each surface cell, at any height (counting sort): the
+  /// column a cell's solid can come from.
+  void buildColumns(const ParticleSet<D>& ps) {
+    const auto& anc = ps.fields.values(anchored_);
+    const std::size_t nf = ps.fluidCount();
+    column_start_.assign(skin_.size() + 1, 0);
+    column_of_.assign(nf, -1);
+    for (std::size_t i = 0; i < nf; ++i) {
+      if (ps.frozen[i] || ps.retired[i] || anc[i] != 0.0) continue;
+      column_of_[i] = cellOf(ps.x[i]);
+      if (column_of_[i] >= 0) ++column_start_[static_cast<std::size_t>(column_of_[i]) + 1];
+    }
+    for (std::size_t c = 0; c < skin_.size(); ++c) column_start_[c + 1] += column_start_[c];
+    column_.resize(column_start_.back());
+    std::vector<std::size_t> fill(column_start_.begin(), column_start_.end() - 1);
+    for (std::size_t i = 0; i < nf; ++i)
+      if (column_of_[i] >= 0) column_[fill[static_cast<std::size_t>(column_of_[i])]++] = i;
+    columns_built_ = true;
+  }
+
+  /// Particle i is solid where it is: it takes back its shares of the skins (its kinetic energy to heat,
+  /// as for any freezing) and, in wall contact, is anchored in its cell. Repeats are harmless.
+  void stop(ParticleSet<D>& ps, std::size_t i) {
+    auto& u = ps.fields.values(f_.u);
+    auto& anc = ps.fields.values(anchored_);
+    const double e = ledger_.withdraw(static_cast<std::size_t>(ps.id[i]),
+                                      [&](std::size_t c, double share) { skin_[c] -= share; });
+    u[i] -= e / ps.m[i];
+    if (!ps.frozen[i]) {
+      u[i] += 0.5 * ps.v[i].squaredNorm();
+      ps.v[i].setZero();
+      ps.frozen[i] = 1;
+    }
+    const long c = contactCell(ps.x[i]);
+    if (c >= 0 && anc[i] == 0.0) {
+      anc[i] = 1.0;
+      top_[c] = std::max(top_[c], ps.x[i][D - 1] + 0.5 * dx_);
+    }
+    f_.setState(ps, i, rule_.state(u[i]));
   }
 
   /// The skin thickness on the top row of substrate particles (centres between -dx and 0).
@@ -194,6 +298,11 @@ class FrozenSkin final : public PhysicsModel<D, K> {
   int skin_field_ = -1, anchored_ = -1;
   std::vector<double> skin_;  ///< deficit below the liquidus held by each surface cell, J (J/m in 2D)
   std::vector<double> top_;   ///< top of each cell's frozen layer (its highest anchored particle + dx/2), m
+  SkinLedger ledger_;         ///< who banked each skin's solid
+  std::vector<std::size_t> stopping_;               ///< particles to stop at the end of this kick
+  bool columns_built_ = false;                      ///< column_ holds this kick's positions
+  std::vector<std::size_t> column_start_, column_;  ///< the particles over each cell (CSR)
+  std::vector<long> column_of_;
   std::vector<std::uint32_t> best_;
   std::vector<double> dist_;
 };
