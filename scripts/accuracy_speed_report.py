@@ -336,11 +336,47 @@ def by_name(study, name):
     return None
 
 
+def ladder_findings(lad_study, w):
+    """The resolution ladder of the current code (study 2d-ladder): cost per halving, errors, orders."""
+    lad = [r for r in lad_study["runs"] if r["axis"] == "ladder"]
+    lad.sort(key=lambda r: -r["spacing"])
+    done = [r for r in lad if r["state"] == "done"]
+    costs = [cost(r) for r in done]
+    sp = " / ".join(fmt(r["spacing"] * 1e6) for r in done)
+    if len(done) >= 2 and all(costs):
+        ratios = ", ".join(f"x{b / a:.1f}" for a, b in zip(costs, costs[1:]))
+        w(f"- **The resolution ladder, to dx = {fmt(done[-1]['spacing'] * 1e6)} um** (study `2d-ladder`, the code "
+          "of today: the ladder alone and the noise runs). CPU time on one thread to 10 us: "
+          + " / ".join(fmt(c) for c in costs) + f" s at dx = {sp} um ({ratios} per halving); peak memory "
+          + " / ".join(fmt(r["peak_memory_bytes"] / 2**20) for r in done) + " MiB, disk "
+          + " / ".join(fmt(r["disk_bytes"] / 2**20) for r in done) + " MiB.")
+    missing = [r for r in lad if r["state"] != "done"]
+    for r in missing:
+        w(f"- The rung `{r['name']}` did not finish ({r['state']}): the ladder's finest finished rung is the reference.")
+    nf = lad_study["noise_floor"]
+    base = by_name(lad_study, "baseline")["metrics"]
+    rows = []
+    for k in PRESET_METRICS:
+        c = lad_study["convergence"][k]
+        vals = " / ".join(scaled(k, v) for v in c["values"])
+        noise = (f"noise ±{100 * nf[k] / abs(base[k]):.1f} %" if nf.get(k) is not None and base.get(k) else "noise –")
+        order = (f"observed order {fmt(c['order'])}" if c["order"] is not None else "no order") + \
+            (f", {c['note']}" if c["note"] else (", clean" if c["clean"] else ""))
+        rx = f", Richardson {scaled(k, c['extrapolated'])}" if c["extrapolated"] is not None else ""
+        rows.append(f"{label(lad_study, k)} {vals} ({noise}; {order}{rx})")
+    w("- **What the ladder converges.** At dx = " + sp + " um: " + "; ".join(rows) + ". The largest xi is "
+      "set by the lamella before it tears, and two perturbed runs agree on it within the noise shown; the final "
+      "xi and the deposited mass are those of the largest piece left on the substrate and move by more "
+      "between two perturbed runs than between rungs.")
+
+
 def findings(studies):
     """The measured conclusions, each number read from the studies."""
     out = []
     w = out.append
     st = dict(studies)
+    if st.get("2d-ladder"):
+        ladder_findings(st["2d-ladder"], w)
     a = st.get("2d-10us")
     if a:
         nf = a["noise_floor"]
@@ -357,7 +393,8 @@ def findings(studies):
                          for n in beyond.get(k, [])})
         only = (f"Only {', '.join(movers)} moves these two by more than the noise; " if movers
                 else "No choice of the matrix moves these two by more than the noise; ")
-        w(f"- **One run is not a measurement of the breakup.** Two runs whose impact speed differs from the "
+        w(f"- **One run is not a measurement of the breakup** (study `2d-10us`, the code of 2026-12-18, before the "
+          f"frozen skin's ledger; it and `2d-solid` are kept as they ran). Two runs whose impact speed differs from the "
           f"baseline's by 1 part in a million (`droplet.speed` = 80 x (1 +- 1e-6), the study's noise runs) "
           f"change the final flattening ratio by up to {pct_abs(rel.get('flattening_ratio_final'))}, the "
           f"deposited mass by {pct_abs(rel.get('deposited_mass_fraction'))}, the largest flattening ratio by "
