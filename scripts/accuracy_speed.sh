@@ -5,15 +5,18 @@
 #
 #   bash scripts/accuracy_speed.sh [-j RUNS] [--out DIR] [--report-only]
 #
-#   2d-10us   cases/ysz-2d-45deg.toml to 10 us: the ladder dx = 3, 1.5, 0.75 um and, at 1.5 um,
+#   2d-ladder cases/ysz-2d-45deg.toml to 10 us on the whole ladder dx = 3, 1.5, 0.75, 0.375 um and the two
+#             noise runs: the resolution's cost and error, and the numbers the quality presets quote
+#   2d-10us   the same to 10 us: the ladder dx = 3, 1.5, 0.75 um and, at 1.5 um,
 #             one choice changed at a time (every kernel, h/dx, c0, CFL coefficient, density formulation,
 #             viscosity, heat off) and the impact speed x (1 +- 1e-6), the noise floor
 #   2d-solid  the same case to complete solidification: the ladder dx = 3, 1.5, 0.75 um, and the 1.5 um
 #             run without the quiescent freeze (capped at 300 us) -- what that shortcut costs and changes
 #
 # Resumable: finished runs are kept, interrupted ones continue from their checkpoints. On the 2-core
-# reference machine the 23 runs take about 2.5 CPU-hours, about 80 minutes two at a time (the report
-# lists every run's wall and CPU time). Needs the Release build (README, Quick start).
+# reference machine the 29 runs take about 3.5 CPU-hours (the 0.375 um rung alone about 50 minutes),
+# about 2 hours two at a time (the report lists every run's wall and CPU time). Needs the Release build
+# (README, Quick start).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -48,23 +51,24 @@ study() {  # NAME ARGS...: a run that fails is in the report as failed
     echo "accuracy_speed.sh: study $name: not every run finished (above)"
 }
 
+study 2d-ladder --set time.end=1e-5 --ladder numerics.spacing=3e-6,1.5e-6,0.75e-6,0.375e-6 --no-variations
 study 2d-10us --set time.end=1e-5 --ladder numerics.spacing=3e-6,1.5e-6,0.75e-6
 study 2d-solid --ladder numerics.spacing=3e-6,1.5e-6,0.75e-6 \
   --vary 'physics.freeze_quiescent=false&time.end=3e-4'
 
 # Each run's splat at 10 us (2d-10us) or at its end (2d-solid), zoomed on the substrate.
 end_us() { /usr/bin/python3 -c "import json,sys; print('%.3f' % (json.load(open(sys.argv[1]))['final_time'] * 1e6 - 1e-3))" "$1/run.json"; }
-for study_dir in "$OUT/2d-10us" "$OUT/2d-solid"; do
+for study_dir in "$OUT/2d-ladder" "$OUT/2d-10us" "$OUT/2d-solid"; do
   mkdir -p "$study_dir/images"
   for run in "$study_dir"/*/; do
     pvd=$(ls "$run"*.pvd 2>/dev/null | head -1 || true)
     png="$study_dir/images/$(basename "$run").png"
     [ -n "$pvd" ] && [ -f "$run/run.json" ] && [ ! -f "$png" ] || continue
     t=10
-    [ "$(basename "$study_dir")" = 2d-10us ] || t=$(end_us "$run")
+    [ "$(basename "$study_dir")" != 2d-solid ] || t=$(end_us "$run")
     pvpython pvplugin/scripts/splat_zoom.py "$pvd" "$png" --times "$t" --x=-450,900 --z=-5,70 >/dev/null
   done
 done
 
-/usr/bin/python3 scripts/accuracy_speed_report.py docs "$OUT/2d-10us" "$OUT/2d-solid"
+/usr/bin/python3 scripts/accuracy_speed_report.py docs "$OUT/2d-ladder" "$OUT/2d-10us" "$OUT/2d-solid"
 echo "accuracy_speed.sh: docs/accuracy-speed.md"

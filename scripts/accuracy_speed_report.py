@@ -201,7 +201,7 @@ def study_section(name, study, images, out):
     if pictures:
         w("#### The splats\n")
         w("Fluid particles by phase (solid dark, mushy grey, liquid red) over the substrate, " +
-          ("at 10 us." if name.endswith("10us") else "at the end of each run.") + "\n")
+          ("at the end of each run." if name.endswith("solid") else "at 10 us.") + "\n")
         for r in pictures:
             img = f"{name}-splat-{r['folder']}.png"
             shutil.copyfile(os.path.join(study["_dir"], "images", r["folder"] + ".png"), os.path.join(images, img))
@@ -346,7 +346,7 @@ def ladder_findings(lad_study, w):
     if len(done) >= 2 and all(costs):
         ratios = ", ".join(f"x{b / a:.1f}" for a, b in zip(costs, costs[1:]))
         w(f"- **The resolution ladder, to dx = {fmt(done[-1]['spacing'] * 1e6)} um** (study `2d-ladder`, the code "
-          "of today: the ladder alone and the noise runs). CPU time on one thread to 10 us: "
+          "with the frozen skin's ledger: the ladder alone and the noise runs). CPU time on one thread to 10 us: "
           + " / ".join(fmt(c) for c in costs) + f" s at dx = {sp} um ({ratios} per halving); peak memory "
           + " / ".join(fmt(r["peak_memory_bytes"] / 2**20) for r in done) + " MiB, disk "
           + " / ".join(fmt(r["disk_bytes"] / 2**20) for r in done) + " MiB.")
@@ -364,10 +364,20 @@ def ladder_findings(lad_study, w):
             (f", {c['note']}" if c["note"] else (", clean" if c["clean"] else ""))
         rx = f", Richardson {scaled(k, c['extrapolated'])}" if c["extrapolated"] is not None else ""
         rows.append(f"{label(lad_study, k)} {vals} ({noise}; {order}{rx})")
-    w("- **What the ladder converges.** At dx = " + sp + " um: " + "; ".join(rows) + ". The largest xi is "
-      "set by the lamella before it tears, and two perturbed runs agree on it within the noise shown; the final "
-      "xi and the deposited mass are those of the largest piece left on the substrate and move by more "
-      "between two perturbed runs than between rungs.")
+    clean = [label(lad_study, k) for k in PRESET_METRICS if lad_study["convergence"][k]["clean"]]
+    w("- **What the ladder converges.** At dx = " + sp + " um: " + "; ".join(rows) + ". " +
+      (("Only " + ", ".join(clean) + " has a clean observed order. ") if clean else "No metric has a clean order. ") +
+      "The final xi and the deposited mass are those of the largest piece left on the substrate and move by "
+      "more between two perturbed runs than between rungs.")
+    if len(done) >= 2:
+        k = "flattening_ratio_max"
+        a_, b_ = done[-2]["metrics"][k], done[-1]["metrics"][k]
+        if a_ and b_ and nf.get(k) is not None and base.get(k):
+            w(f"- **The largest xi at the finest rung.** It changes by {pct((b_ - a_) / abs(a_))} from dx = "
+              f"{fmt(done[-2]['spacing'] * 1e6)} to {fmt(done[-1]['spacing'] * 1e6)} um, against a noise of "
+              f"±{100 * nf[k] / abs(base[k]):.1f} % between the perturbed runs at the baseline's dx: at the finest "
+              "rung the lamella's sheets stay connected farther before they tear (its splat image below), so the "
+              "largest xi is not resolved by this ladder either.")
 
 
 def findings(studies):
@@ -411,7 +421,7 @@ def findings(studies):
         lad.sort(key=lambda r: -r["spacing"])
         costs = [cost(r) for r in lad]
         if len(lad) >= 3 and all(costs):
-            w(f"- **Cost of resolution.** CPU time on one thread to 10 us: {fmt(costs[0])} s at dx = "
+            w(f"- **Cost of resolution in `2d-10us`.** CPU time on one thread to 10 us: {fmt(costs[0])} s at dx = "
               f"{fmt(lad[0]['spacing'] * 1e6)} um, {fmt(costs[1])} s at {fmt(lad[1]['spacing'] * 1e6)} um, "
               f"{fmt(costs[2])} s at {fmt(lad[2]['spacing'] * 1e6)} um: x{costs[1] / costs[0]:.1f} and "
               f"x{costs[2] / costs[1]:.1f} per halving (4x the particles, 2x the steps, plus the film's contacts). "
@@ -422,7 +432,7 @@ def findings(studies):
         fl = a["convergence"].get("frozen_layer")
         if fl and all(v is not None for v in fl["values"]):
             vals = " / ".join(fmt(v * 1e6) for v in fl["values"])
-            w(f"- **The frozen layer does not converge yet.** At 10 us it is {vals} um at dx = "
+            w(f"- **The frozen layer in `2d-10us`, before the ledger, did not converge.** At 10 us it is {vals} um at dx = "
               + " / ".join(fmt(h * 1e6) for h in fl["spacings"]) +
               f" um: it grows by about the same step per halving (observed order {fmt(fl['order'])}), beyond the "
               "noise. A front on an isothermal wall lags the exact one by about 0.45 smoothing lengths "
@@ -468,14 +478,14 @@ changes (README, "Accuracy against speed"). This page is its run on the referenc
 `cases/ysz-2d-45deg.toml` (YSZ, d = 60 um, 80 m/s at 45 deg, 2D, the coherent-film numerics), made by
 
 ```sh
-bash scripts/accuracy_speed.sh        # the two studies below, the splat images, this page
+bash scripts/accuracy_speed.sh        # the three studies below, the splat images, this page
 ```
 
 on the 2-core reference machine, Release build, one thread per run and two runs at a time. Cost is the
 CPU time of the one-thread run (its wall time where run.json has no CPU time: the first runs were made
 one per core, where the two agree; the later ones shared the cores with a third run, so their wall time
-is longer). Errors are relative, `(value - reference) / |reference|`, against the finest rung of the
-resolution ladder (dx = 0.75 um); the observed order comes from the three rungs (Celik et al. 2008) and the
+is longer). Errors are relative, `(value - reference) / |reference|`, against the finest rung of each
+study's resolution ladder (dx = 0.375 um in `2d-ladder`, 0.75 um in `2d-10us` and `2d-solid`); the observed order comes from the three finest rungs (Celik et al. 2008) and the
 Richardson extrapolation is given only where that order is clean and the rung differences exceed the noise
 floor. The noise floor is the largest change two runs perturbed by 1e-6 in the impact speed make: a
 choice that changes a metric by less is not told apart from the baseline by one run.
@@ -484,20 +494,18 @@ PRESETS_TEXT = """`quality = "draft" | "standard" | "fine"` in a case (or `--set
 spacing the case leaves unset: a rung of the ladder below (2D 3, 1.5, 0.75 um; 3D 3, 2, 1.5 um).
 `splatsph check` prints the chosen preset's measured cost and error, from this table
 (`docs/accuracy-speed/presets.json`; the test `QualityPreset.QuotesTheCommittedStudy` keeps the two equal).
-The errors are single runs against the finest rung, so read them against one run's noise, given beside
-each: at 10 us the draft and standard rungs differ from the fine one in xi final and deposited mass by
-about as much as two perturbed runs of one rung differ (one run cannot tell the rungs apart there), in
-the largest xi by about that noise, and in the frozen layer by several times it. `standard` is the reference case's own
-resolution. The 3D presets' error and cost are not measured (a 3D run to 10 us is about 25 minutes on
-this machine at dx = 3 um).
+The errors are single runs of study `2d-ladder` against its finest rung (dx = 0.375 um, which no preset
+names: 32 CPU-minutes to 10 us), so read them against one run's noise, given beside each (two runs at
+1.5 um perturbed by 1e-6 in the impact speed): the final xi and the deposited mass differ between rungs by
+less than between two perturbed runs; the frozen layer converges (observed order about 0.5) and every
+preset's layer is thinner than the finest rung's by more than the noise; the largest xi agrees between
+two perturbed runs, and between 1.5 and 0.75 um, but not with the finest rung. `standard` is the reference
+case's own resolution. The 3D presets' error and cost are not measured (the 3D case to 10 us is about 5
+CPU-minutes at dx = 3 um, so the 3D ladder at 2 and 1.5 um is about 25 and 80 CPU-minutes more).
 """
 NOTES = """
 ## Not measured here
 
-- The finest rung of the issue's ladder, dx = 0.375 um, was started and stopped: 13,573 steps to 1.97 us
-  took 732 CPU s (54 ms a step, 20,108 fluid + 25,600 wall particles), so 10 us needs about 75 CPU
-  minutes; it is left for a machine with a free core (`splatsph study ... --ladder
-  numerics.spacing=3e-6,1.5e-6,0.75e-6,0.375e-6` continues it).
 - One run per choice: with the noise floor this large, a choice's effect on the final xi and the deposited
   mass needs several perturbed runs per choice (the mean and spread of each), which multiplies the cost.
 - The 3D ladder, and the solidification time at dx = 0.375 um.

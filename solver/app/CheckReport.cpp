@@ -100,11 +100,11 @@ void printQuality(std::ostream& os, const Case& c) {
     return;
   }
   line(os,
-       "                      measured error against dx = 0.75 um (one run's noise): "
-       "xi final %+.0f %% (%.0f %%), xi max %+.0f %% (%.0f %%),",
+       "                      measured error against dx = 0.375 um (one run's noise): "
+       "xi final %+.0f %% (%.1f %%), xi max %+.0f %% (%.1f %%),",
        100 * m->error[0], 100 * m->noise[0], 100 * m->error[1], 100 * m->noise[1]);
   line(os,
-       "                      deposited mass %+.0f %% (%.0f %%), frozen layer at 10 us %+.0f %% (%.0f %%)",
+       "                      deposited mass %+.0f %% (%.1f %%), frozen layer at 10 us %+.0f %% (%.1f %%)",
        100 * m->error[2], 100 * m->noise[2], 100 * m->error[3], 100 * m->noise[3]);
 }
 

@@ -33,7 +33,7 @@ TEST(QualityPreset, QuotesTheCommittedStudy) {
     near(m->cpu_seconds, p["cpu_time_s"].get<double>(), "CPU time");
     near(m->peak_memory_bytes, p["peak_memory_bytes"].get<double>(), "peak memory");
     near(m->disk_bytes, p["disk_bytes"].get<double>(), "disk");
-    EXPECT_EQ(m->reference, p["run"] == j["finest"].get<std::string>() || name == "fine") << name;
+    EXPECT_EQ(m->reference, p["run"] == j["finest"].get<std::string>()) << name;
     for (int k = 0; k < 4; ++k) {
       const auto& e = p["error_vs_finest"][kQualityMetrics[k]];
       const auto& n = p["noise_floor_relative"][kQualityMetrics[k]];
@@ -55,7 +55,10 @@ TEST(QualityPreset, CheckPrintsThePresetsMeasurementOrWhyItDoesNotApply) {
   EXPECT_NE(draft.str().find("quality               \"draft\": dx = 3 um; on the reference case"),
             std::string::npos)
       << draft.str();
-  EXPECT_NE(draft.str().find("xi final -60 % (55 %)"), std::string::npos) << draft.str();
+  EXPECT_NE(draft.str().find("measured error against dx = 0.375 um (one run's noise): xi final -50 % (52.1 "
+                             "%), xi max -4 % (0.3 %)"),
+            std::string::npos)
+      << draft.str();
   printCheckReport(
       overridden, readCaseString("name = \"t\"\nquality = \"draft\"\n[numerics]\nspacing = 2e-6\n", "t.toml"),
       e, false);
