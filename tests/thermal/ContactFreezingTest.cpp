@@ -40,17 +40,23 @@ struct FrontRun {
   double frozen_p = 0.0;         ///< worst max|p| of the frozen particles / max|p| of the moving ones
 };
 
-FrontRun frontRun(Case c, bool hold, double speed, int samples = 3) {
-  FluidBox col;
-  col.min = {-0.5 * kWidth, 0, 0};
-  col.max = {0.5 * kWidth, 0, kHeight};
-  col.temperature = kTliquid;
-  col.velocity = {speed, 0, 0};
-  c.fluid_boxes.push_back(col);
+/// A liquid box [x0, x1] x [0, height] at kTliquid moving at `speed` along x, on an isothermal kTwall
+/// substrate of `length`.
+void addLiquidOnColdWall(Case& c, double x0, double x1, double height, double speed, double length) {
+  FluidBox box;
+  box.min = {x0, 0, 0};
+  box.max = {x1, 0, height};
+  box.temperature = kTliquid;
+  box.velocity = {speed, 0, 0};
+  c.fluid_boxes.push_back(box);
   c.substrate.enabled = true;
   c.substrate.thermal = SubstrateThermal::Isothermal;
   c.substrate.temperature = kTwall;
-  c.substrate.length = kWidth;
+  c.substrate.length = length;
+}
+
+FrontRun frontRun(Case c, bool hold, double speed, int samples = 3) {
+  addLiquidOnColdWall(c, -0.5 * kWidth, 0.5 * kWidth, kHeight, speed, kWidth);
   const Neumann exact{c.material, kTwall, kTliquid};
   return splat::testing::withCaseKernel<2>(c, [&](auto k) {
     using K = decltype(k);
@@ -159,16 +165,7 @@ TEST(ContactFreezing, SlidingLayerFollowsNeumannWithSkinThatStays) {
 // more solid than the particles that gave it have liquid.
 TEST(ContactFreezing, ThinFilmBanksNoMoreSolidThanItsMass) {
   Case c = slidingCase(ContactFreezing::Skin);
-  FluidBox film;
-  film.min = {-150e-6, 0, 0};
-  film.max = {-150e-6 + 8 * kDx, 0, kDx};  // 8 particles, one row
-  film.temperature = kTliquid;
-  film.velocity = {kSpeed, 0, 0};
-  c.fluid_boxes.push_back(film);
-  c.substrate.enabled = true;
-  c.substrate.thermal = SubstrateThermal::Isothermal;
-  c.substrate.temperature = kTwall;
-  c.substrate.length = 400e-6;
+  addLiquidOnColdWall(c, -150e-6, -150e-6 + 8 * kDx, kDx, kSpeed, 400e-6);  // 8 particles, one row
   splat::testing::withCaseKernel<2>(c, [&](auto k) {
     using K = decltype(k);
     Scene<2> scene = buildScene<2>(
