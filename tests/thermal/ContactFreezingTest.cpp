@@ -201,6 +201,52 @@ TEST(ContactFreezing, ThinFilmBanksNoMoreSolidThanItsMass) {
   });
 }
 
+// A spreading lamella (issue 11; FrozenSkin.h, handOver): a sheet 4 particles thick on the cold wall,
+// stretched by vx = U (x - x0) / L from 0 at its rear to U = 40 m/s at its tip. Its tip's first row passes
+// over more cells than it has particles, so it banks its own mass's worth of solid first, while the
+// skin under it is young: at 2 us the Neumann front is 1.7 um under the rear, which rested there from
+// t = 0, and thinner under the tip, against a sheet 6 um thick, so no particle of the tip may be solid.
+// Solid in a cell comes from the liquid over it: the tip hands its shares to the rows now over its old
+// cells. Measured (2026-12-22), tip particles (the front 5 columns, 20) frozen at 1.5 / 2 us: 0 / 0, and
+// 4 / 6 with the hand-over switched off, which froze the 2D reference case's lamella tip at 2 us.
+TEST(ContactFreezing, LamellaTipHandsItsSolidToTheLiquidBehind) {
+  Case c = slidingCase(ContactFreezing::Skin);
+  const double x0 = -150e-6, length = 40 * kDx;
+  addLiquidOnColdWall(c, x0, x0 + length, 4 * kDx, kSpeed, 400e-6);
+  splat::testing::withCaseKernel<2>(c, [&](auto k) {
+    using K = decltype(k);
+    Scene<2> scene = buildScene<2>(
+        c, [&](double r) { return k.W(r); }, k.support());
+    auto& p0 = scene.particles;
+    std::vector<char> tip(p0.fluidCount());
+    for (std::size_t i = 0; i < p0.fluidCount(); ++i) {
+      p0.v[i][0] = kSpeed * (p0.x[i][0] - x0) / length;
+      tip[static_cast<std::size_t>(p0.id[i])] = p0.x[i][0] > x0 + length - 5 * kDx;
+    }
+    SphSolver<2, K> sim(c, std::move(scene));
+    const auto& ps = sim.particles();
+    const int skin = ps.fields.find("FrozenSkin");
+    ASSERT_GE(skin, 0);
+    for (double t : {1.5e-6, 2e-6}) {
+      runTo(sim, t);
+      int tip_frozen = 0, tips = 0;
+      double skin_mass = 0.0, unfrozen_mass = 0.0;
+      for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+        if (!ps.frozen[i]) unfrozen_mass += ps.m[i];
+        if (!tip[static_cast<std::size_t>(ps.id[i])]) continue;
+        ++tips;
+        tip_frozen += ps.frozen[i] ? 1 : 0;
+      }
+      for (std::size_t j = ps.fluidCount(); j < ps.size(); ++j)
+        skin_mass += ps.fields.values(skin)[j] * kDx * c.material.density;
+      std::printf("  t = %.1f us: %d of the %d tip particles frozen; skins %.3g of the unfrozen mass\n",
+                  1e6 * t, tip_frozen, tips, skin_mass / unfrozen_mass);
+      EXPECT_EQ(tip_frozen, 0) << "t = " << t << ": the tip froze where the skin is young";
+      EXPECT_LE(skin_mass, unfrozen_mass) << "t = " << t;
+    }
+  });
+}
+
 TEST(ContactFreezing, DISABLED_Survey) {
   for (int kern = 0; kern < 2; ++kern) {
     Case c = heatOnlyCase(kDx);
