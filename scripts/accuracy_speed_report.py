@@ -19,10 +19,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-# The quality presets are rungs of the 2D resolution ladder (solver/core/case/QualityPreset.cpp).
-PRESETS = [("draft", 3e-6), ("standard", 1.5e-6), ("fine", 0.75e-6)]
-# The metrics a preset quotes (those the 10 us study measures on every rung).
-PRESET_METRICS = ["flattening_ratio_final", "flattening_ratio_max", "deposited_mass_fraction", "frozen_layer"]
+# The quality presets are rungs of the resolution ladders (solver/core/case/QualityPreset.cpp), quoted
+# from the studies 2d-ladder (docs/accuracy-speed/presets.json) and 3d-ladder (presets-3d.json).
+PRESETS = {"2d-ladder": [("draft", 3e-6), ("standard", 1.5e-6), ("fine", 0.75e-6)],
+           "3d-ladder": [("draft", 3e-6), ("standard", 2e-6), ("fine", 1.5e-6)]}
+PRESET_FILES = {"2d-ladder": "presets.json", "3d-ladder": "presets-3d.json"}
+# The metrics a preset quotes (those the 10 us study measures on every rung; the aspect ratio in 3D).
+PRESET_METRICS_2D = ["flattening_ratio_final", "flattening_ratio_max", "deposited_mass_fraction", "frozen_layer"]
+PRESET_METRICS = {"2d-ladder": PRESET_METRICS_2D, "3d-ladder": PRESET_METRICS_2D + ["aspect_ratio_final"]}
 UNITS = {"splat_solidification_time": (1e6, "us"), "solidification_time": (1e6, "us"), "frozen_layer": (1e6, "um")}
 
 
@@ -242,29 +246,32 @@ def noise_relative(study, key):
     return floor / abs(ref) if floor is not None and ref else None
 
 
-def preset_rows(study):
+def preset_rows(name, study):
     """Each preset's rung, its cost and its error against the finest run and the extrapolation."""
     rows = []
     by_spacing = {}
     for r in study["runs"]:
         if r["axis"] == "ladder" and r["spacing"]:
             by_spacing[round(r["spacing"] * 1e9)] = r
-    for name, h in PRESETS:
+    metrics = PRESET_METRICS[name]
+    for preset, h in PRESETS[name]:
         r = by_spacing.get(round(h * 1e9))
+        if r is None and round(h * 1e9) == round(study_spacing(study) * 1e9):
+            r = by_name(study, "baseline")  # the ladder's rung that is the case's own dx
         if r is None:
             continue
         rows.append({
-            "preset": name,
+            "preset": preset,
             "spacing": h,
             "run": r["name"],
             "wall_time_s": r["wall_time_s"],
             "cpu_time_s": cost(r),
             "peak_memory_bytes": r["peak_memory_bytes"],
             "disk_bytes": r["disk_bytes"],
-            "error_vs_finest": {k: r["error_vs_finest"][k] for k in PRESET_METRICS},
-            "error_vs_extrapolated": {k: r["error_vs_extrapolated"][k] for k in PRESET_METRICS},
+            "error_vs_finest": {k: r["error_vs_finest"][k] for k in metrics},
+            "error_vs_extrapolated": {k: r["error_vs_extrapolated"][k] for k in metrics},
             # One run's noise, relative to the finest run's value as the errors are.
-            "noise_floor_relative": {k: noise_relative(study, k) for k in PRESET_METRICS},
+            "noise_floor_relative": {k: noise_relative(study, k) for k in metrics},
         })
     return rows
 
@@ -295,37 +302,52 @@ def main():
     w(INTRO)
     w("## What the studies show\n")
     out.extend(findings(studies))
-    name, first = studies[0]
-    rows = preset_rows(first)
-    with open(os.path.join(data, "presets.json"), "w") as f:
-        json.dump({"study": name, "finest": first["finest"], "presets": rows}, f, indent=2)
-        f.write("\n")
     w("## Quality presets\n")
     w(PRESETS_TEXT)
-    head = ["quality", "dx", "CPU (s, one thread)", "peak memory (MiB)", "disk (MiB)"]
-    head += [f"{label(first, k)}: error" for k in PRESET_METRICS]
-    w("| " + " | ".join(head) + " |")
-    w("|" + "---|" * len(head))
-    for p in rows:
-        cells = [f"`{p['preset']}`", f"{fmt(p['spacing'] * 1e6)} um", fmt(p["cpu_time_s"]),
-                 fmt(p["peak_memory_bytes"] / 2**20), fmt(p["disk_bytes"] / 2**20)]
-        for k in PRESET_METRICS:
-            e, x = p["error_vs_finest"][k], p["error_vs_extrapolated"][k]
-            text = "reference" if p["run"] == first["finest"] else pct(e)
-            nz = p["noise_floor_relative"][k]
-            if nz is not None and p["run"] != first["finest"]:
-                text += f" (noise ±{100 * nz:.0f} %)"
-            if x is not None:
-                text += f" ({pct(x)} against Richardson)"
-            cells.append(text)
-        w("| " + " | ".join(cells) + " |")
-    w("")
+    for name, study in studies:
+        if name not in PRESETS:
+            continue
+        rows = preset_rows(name, study)
+        with open(os.path.join(data, PRESET_FILES[name]), "w") as f:
+            json.dump({"study": name, "finest": study["finest"], "presets": rows}, f, indent=2)
+            f.write("\n")
+        preset_table(name, study, rows, w)
     w("## The studies\n")
     for name, study in studies:
         study_section(name, study, images, out)
     with open(os.path.join(docs, "accuracy-speed.md"), "w") as f:
         f.write("\n".join(out).rstrip() + "\n")
         f.write(NOTES)
+
+
+def preset_table(name, study, rows, w):
+    metrics = PRESET_METRICS[name]
+    w(f"**{name[:2].upper()}** (study `{name}`, `{os.path.relpath(study['case'], ROOT)}`, errors against "
+      f"`{study['finest']}`; `docs/accuracy-speed/{PRESET_FILES[name]}`):\n")
+    head = ["quality", "dx", "CPU (s, one thread)", "peak memory (MiB)", "disk (MiB)"]
+    head += [f"{label(study, k)}: error" for k in metrics]
+    w("| " + " | ".join(head) + " |")
+    w("|" + "---|" * len(head))
+    for p in rows:
+        cells = [f"`{p['preset']}`", f"{fmt(p['spacing'] * 1e6)} um", fmt(p["cpu_time_s"]),
+                 fmt(p["peak_memory_bytes"] / 2**20), fmt(p["disk_bytes"] / 2**20)]
+        for k in metrics:
+            e, x = p["error_vs_finest"][k], p["error_vs_extrapolated"][k]
+            text = "reference" if p["run"] == study["finest"] else pct(e)
+            nz = p["noise_floor_relative"][k]
+            if nz is not None and p["run"] != study["finest"]:
+                text += f" (noise ±{100 * nz:.0f} %)"
+            if x is not None:
+                text += f" ({pct(x)} against Richardson)"
+            cells.append(text)
+        w("| " + " | ".join(cells) + " |")
+    w("")
+
+
+def study_spacing(study):
+    """The case's own spacing: the baseline's."""
+    b = by_name(study, "baseline")
+    return b["spacing"] if b and b.get("spacing") else 0.0
 
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -336,8 +358,10 @@ def by_name(study, name):
     return None
 
 
-def ladder_findings(lad_study, w):
-    """The resolution ladder of the current code (study 2d-ladder): cost per halving, errors, orders."""
+def ladder_findings(name, lad_study, w):
+    """The resolution ladder of the current code (studies 2d-ladder, 3d-ladder): cost per rung, errors,
+    orders."""
+    metrics = PRESET_METRICS[name]
     lad = [r for r in lad_study["runs"] if r["axis"] == "ladder"]
     lad.sort(key=lambda r: -r["spacing"])
     done = [r for r in lad if r["state"] == "done"]
@@ -345,9 +369,11 @@ def ladder_findings(lad_study, w):
     sp = " / ".join(fmt(r["spacing"] * 1e6) for r in done)
     if len(done) >= 2 and all(costs):
         ratios = ", ".join(f"x{b / a:.1f}" for a, b in zip(costs, costs[1:]))
-        w(f"- **The resolution ladder, to dx = {fmt(done[-1]['spacing'] * 1e6)} um** (study `2d-ladder`, the code "
-          "with the frozen skin's ledger: the ladder alone and the noise runs). CPU time on one thread to 10 us: "
-          + " / ".join(fmt(c) for c in costs) + f" s at dx = {sp} um ({ratios} per halving); peak memory "
+        step = "per halving" if name.startswith("2d") else "per rung"
+        w(f"- **The {name[:2].upper()} resolution ladder, to dx = {fmt(done[-1]['spacing'] * 1e6)} um** (study "
+          f"`{name}`, the code with the frozen skin's ledger: the ladder alone and the noise runs). CPU time on "
+          "one thread to 10 us: " + " / ".join(fmt(c) for c in costs) + f" s at dx = {sp} um ({ratios} {step}); "
+          "peak memory "
           + " / ".join(fmt(r["peak_memory_bytes"] / 2**20) for r in done) + " MiB, disk "
           + " / ".join(fmt(r["disk_bytes"] / 2**20) for r in done) + " MiB.")
     missing = [r for r in lad if r["state"] != "done"]
@@ -356,7 +382,7 @@ def ladder_findings(lad_study, w):
     nf = lad_study["noise_floor"]
     base = by_name(lad_study, "baseline")["metrics"]
     rows = []
-    for k in PRESET_METRICS:
+    for k in metrics:
         c = lad_study["convergence"][k]
         vals = " / ".join(scaled(k, v) for v in c["values"])
         noise = (f"noise ±{100 * nf[k] / abs(base[k]):.1f} %" if nf.get(k) is not None and base.get(k) else "noise –")
@@ -364,12 +390,11 @@ def ladder_findings(lad_study, w):
             (f", {c['note']}" if c["note"] else (", clean" if c["clean"] else ""))
         rx = f", Richardson {scaled(k, c['extrapolated'])}" if c["extrapolated"] is not None else ""
         rows.append(f"{label(lad_study, k)} {vals} ({noise}; {order}{rx})")
-    clean = [label(lad_study, k) for k in PRESET_METRICS if lad_study["convergence"][k]["clean"]]
-    w("- **What the ladder converges.** At dx = " + sp + " um: " + "; ".join(rows) + ". " +
+    clean = [label(lad_study, k) for k in metrics if lad_study["convergence"][k]["clean"]]
+    w(f"- **What the {name[:2].upper()} ladder converges.** At dx = " + sp + " um: " + "; ".join(rows) + ". " +
       (("Only " + ", ".join(clean) + " has a clean observed order. ") if clean else "No metric has a clean order. ") +
-      "The final xi and the deposited mass are those of the largest piece left on the substrate and move by "
-      "more between two perturbed runs than between rungs.")
-    if len(done) >= 2:
+      LADDER_READING[name])
+    if len(done) >= 2 and name == "2d-ladder":
         k = "flattening_ratio_max"
         a_, b_ = done[-2]["metrics"][k], done[-1]["metrics"][k]
         if a_ and b_ and nf.get(k) is not None and base.get(k):
@@ -380,13 +405,22 @@ def ladder_findings(lad_study, w):
               "largest xi is not resolved by this ladder either.")
 
 
+# What each ladder's numbers mean (read from its images and tables; the numbers are above).
+LADDER_READING = {
+    "2d-ladder": "The final xi and the deposited mass are those of the largest piece left on the substrate and "
+                 "move by more between two perturbed runs than between rungs.",
+    "3d-ladder": "",
+}
+
+
 def findings(studies):
     """The measured conclusions, each number read from the studies."""
     out = []
     w = out.append
     st = dict(studies)
-    if st.get("2d-ladder"):
-        ladder_findings(st["2d-ladder"], w)
+    for name in ("2d-ladder", "3d-ladder"):
+        if st.get(name):
+            ladder_findings(name, st[name], w)
     a = st.get("2d-10us")
     if a:
         nf = a["noise_floor"]
@@ -474,41 +508,48 @@ def pct_abs(v):
 
 
 INTRO = """`splatsph study` runs one scene over a matrix of numerical choices and reports what each costs and
-changes (README, "Accuracy against speed"). This page is its run on the reference case,
-`cases/ysz-2d-45deg.toml` (YSZ, d = 60 um, 80 m/s at 45 deg, 2D, the coherent-film numerics), made by
+changes (README, "Accuracy against speed"). This page is its run on the reference cases,
+`cases/ysz-2d-45deg.toml` (YSZ, d = 60 um, 80 m/s at 45 deg, 2D, the coherent-film numerics) and its 3D
+twin `cases/ysz-3d-45deg.toml` (the resolution ladder only), made by
 
 ```sh
-bash scripts/accuracy_speed.sh        # the three studies below, the splat images, this page
+bash scripts/accuracy_speed.sh        # the four studies below, the splat images, this page
 ```
 
 on the 2-core reference machine, Release build, one thread per run and two runs at a time. Cost is the
 CPU time of the one-thread run (its wall time where run.json has no CPU time: the first runs were made
 one per core, where the two agree; the later ones shared the cores with a third run, so their wall time
 is longer). Errors are relative, `(value - reference) / |reference|`, against the finest rung of each
-study's resolution ladder (dx = 0.375 um in `2d-ladder`, 0.75 um in `2d-10us` and `2d-solid`); the observed order comes from the three finest rungs (Celik et al. 2008) and the
+study's resolution ladder (dx = 0.375 um in `2d-ladder`, 1.5 um in `3d-ladder`, 0.75 um in `2d-10us` and
+`2d-solid`); the observed order comes from the three finest rungs (Celik et al. 2008) and the
 Richardson extrapolation is given only where that order is clean and the rung differences exceed the noise
 floor. The noise floor is the largest change two runs perturbed by 1e-6 in the impact speed make: a
 choice that changes a metric by less is not told apart from the baseline by one run.
 """
 PRESETS_TEXT = """`quality = "draft" | "standard" | "fine"` in a case (or `--set quality=...`) sets the particle
-spacing the case leaves unset: a rung of the ladder below (2D 3, 1.5, 0.75 um; 3D 3, 2, 1.5 um).
-`splatsph check` prints the chosen preset's measured cost and error, from this table
-(`docs/accuracy-speed/presets.json`; the test `QualityPreset.QuotesTheCommittedStudy` keeps the two equal).
-The errors are single runs of study `2d-ladder` against its finest rung (dx = 0.375 um, which no preset
-names: 32 CPU-minutes to 10 us), so read them against one run's noise, given beside each (two runs at
-1.5 um perturbed by 1e-6 in the impact speed): the final xi and the deposited mass differ between rungs by
-less than between two perturbed runs; the frozen layer converges (observed order about 0.5) and every
-preset's layer is thinner than the finest rung's by more than the noise; the largest xi agrees between
-two perturbed runs, and between 1.5 and 0.75 um, but not with the finest rung. `standard` is the reference
-case's own resolution. The 3D presets' error and cost are not measured (the 3D case to 10 us is about 5
-CPU-minutes at dx = 3 um, so the 3D ladder at 2 and 1.5 um is about 25 and 80 CPU-minutes more).
+spacing the case leaves unset: a rung of the ladders below (2D 3, 1.5, 0.75 um; 3D 3, 2, 1.5 um).
+`splatsph check` prints the chosen preset's measured cost and error, from these tables
+(`docs/accuracy-speed/presets.json` and `presets-3d.json`; the test `QualityPreset.QuotesTheCommittedStudy`
+keeps them and the code equal). The errors are single runs against the finest rung of each ladder, so read
+them against one run's noise, given beside each (two runs at the case's own dx perturbed by 1e-6 in the
+impact speed).
+
+In 2D (study `2d-ladder`) the finest rung is dx = 0.375 um, which no preset names (32 CPU-minutes to
+10 us): the final xi and the deposited mass differ between rungs by less than between two perturbed runs;
+the frozen layer converges (observed order about 0.5) and every preset's layer is thinner than the finest
+rung's by more than the noise; the largest xi agrees between two perturbed runs, and between 1.5 and
+0.75 um, but not with the finest rung. `standard` is the 2D reference case's own resolution.
+
+In 3D (study `3d-ladder`) the finest rung is the `fine` preset itself, dx = 1.5 um, so its own error is not
+measured; the noise runs are at the 3D case's own dx = 3 um.
 """
 NOTES = """
 ## Not measured here
 
 - One run per choice: with the noise floor this large, a choice's effect on the final xi and the deposited
   mass needs several perturbed runs per choice (the mean and spread of each), which multiplies the cost.
-- The 3D ladder, and the solidification time at dx = 0.375 um.
+- The solidification time at dx = 0.375 um in 2D and at any dx in 3D (the 3D ladder runs to 10 us), and a
+  3D rung finer than 1.5 um (1 um would be about 5x the 1.5 um rung's cost).
 - Item 4's other shortcuts (frozen particles out of the momentum and density loops, quiet substrate
   particles not updated, surface tension at large We) came after these studies, which ran the code before
   them: they are measured in docs/performance.md, "Only what the scene requires". The frozen-particle

@@ -15,7 +15,7 @@
 #   as-published-2d-dx3  the same at dx = 3 um
 #   speeds-2d            the project's model, normal impact at 20-100 m/s to 20 us, past the largest spread
 #                        (Fig. 11; 80 m/s is physical-2d's 0 deg)
-#   physical-3d          cases/ysz-3d-45deg.toml to 6 us (Fig. 10 in 3D, the aspect ratio so far)
+#   physical-3d          cases/ysz-3d-45deg.toml at the study's dx = 3 um to 6 us (Fig. 10 in 3D, the aspect ratio so far)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -87,7 +87,7 @@ if [ "$RUN" = 1 ]; then
   if [ "$THREE_D" = 1 ]; then
     echo "== physical-3d"  # one run on both cores
     "$BIN" sweep cases/ysz-3d-45deg.toml --grid droplet.impact_angle=45 --set time.end=6e-6 \
-      -o "$OUT/physical-3d" -j 1 -t 2
+      --set quality=draft -o "$OUT/physical-3d" -j 1 -t 2  # the study's dx = 3 um (the case: 2 um)
   fi
   zoom physical-2d
   zoom as-published-2d

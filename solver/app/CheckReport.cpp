@@ -87,25 +87,30 @@ void printQuality(std::ostream& os, const Case& c) {
   }
   const QualityMeasurement* m = qualityMeasurement(name, c.dimension);
   if (!m) {
-    line(os, "quality               \"%s\": dx = %.3g um (3D presets: error and cost not measured)",
-         name.c_str(), dx * 1e6);
+    line(os, "quality               \"%s\": dx = %.3g um (error and cost not measured)", name.c_str(),
+         dx * 1e6);
     return;
   }
   line(os,
-       "quality               \"%s\": dx = %.3g um; on the reference case (45 deg, to 10 us) "
+       "quality               \"%s\": dx = %.3g um; on the %dD reference case (45 deg, to 10 us) "
        "%.0f CPU s on one thread, %.0f MiB peak, %.0f MiB on disk (docs/accuracy-speed.md)",
-       name.c_str(), dx * 1e6, m->cpu_seconds, m->peak_memory_bytes / 1048576.0, m->disk_bytes / 1048576.0);
+       name.c_str(), dx * 1e6, c.dimension, m->cpu_seconds, m->peak_memory_bytes / 1048576.0,
+       m->disk_bytes / 1048576.0);
   if (m->reference) {
     line(os, "                      the study's finest run: its own error is not measured");
     return;
   }
   line(os,
-       "                      measured error against dx = 0.375 um (one run's noise): "
+       "                      measured error against dx = %.3g um (one run's noise): "
        "xi final %+.0f %% (%.1f %%), xi max %+.0f %% (%.1f %%),",
-       100 * m->error[0], 100 * m->noise[0], 100 * m->error[1], 100 * m->noise[1]);
+       m->reference_spacing * 1e6, 100 * m->error[0], 100 * m->noise[0], 100 * m->error[1],
+       100 * m->noise[1]);
   line(os,
-       "                      deposited mass %+.0f %% (%.1f %%), frozen layer at 10 us %+.0f %% (%.1f %%)",
-       100 * m->error[2], 100 * m->noise[2], 100 * m->error[3], 100 * m->noise[3]);
+       "                      deposited mass %+.0f %% (%.1f %%), frozen layer at 10 us %+.0f %% (%.1f %%)%s",
+       100 * m->error[2], 100 * m->noise[2], 100 * m->error[3], 100 * m->noise[3],
+       std::isfinite(m->error[4]) ? "," : "");
+  if (std::isfinite(m->error[4]))
+    line(os, "                      aspect ratio %+.0f %% (%.1f %%)", 100 * m->error[4], 100 * m->noise[4]);
 }
 
 }  // namespace

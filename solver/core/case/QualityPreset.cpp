@@ -1,6 +1,7 @@
 #include "case/QualityPreset.h"
 
 #include <cstdio>
+#include <limits>
 
 namespace splat {
 
@@ -26,16 +27,35 @@ std::vector<KeyOverride> qualityPresetKeys(const std::string& name, int dimensio
 }
 
 const QualityMeasurement* qualityMeasurement(const std::string& name, int dimension) {
+  constexpr double na = std::numeric_limits<double>::quiet_NaN();
   // docs/accuracy-speed/presets.json (bash scripts/accuracy_speed.sh, study 2d-ladder, 2026-12-22): the
   // reference case at 45 deg to 10 us, one thread per run, on the 2-core reference machine; errors against
-  // the ladder's finest rung, dx = 0.375 um, which no preset names.
-  static const QualityMeasurement draft{
-      3e-6, 3.60, 54.5e6, 2.03e6, {-0.505, -0.040, -0.035, -0.410}, {0.521, 0.003, 0.356, 0.082}, false};
-  static const QualityMeasurement standard{
-      1.5e-6, 27.5, 61.4e6, 4.43e6, {-0.005, -0.213, 0.029, -0.303}, {0.521, 0.003, 0.356, 0.082}, false};
-  static const QualityMeasurement fine{
-      0.75e-6, 229.0, 78.1e6, 11.2e6, {0.075, -0.214, 0.113, -0.123}, {0.521, 0.003, 0.356, 0.082}, false};
-  if (dimension != 2) return nullptr;
+  // the ladder's finest rung, dx = 0.375 um, which no preset names. 2D has no aspect ratio.
+  static const QualityMeasurement draft{3e-6,
+                                        0.375e-6,
+                                        3.60,
+                                        54.5e6,
+                                        2.03e6,
+                                        {-0.505, -0.040, -0.035, -0.410, na},
+                                        {0.521, 0.003, 0.356, 0.082, na},
+                                        false};
+  static const QualityMeasurement standard{1.5e-6,
+                                           0.375e-6,
+                                           27.5,
+                                           61.4e6,
+                                           4.43e6,
+                                           {-0.005, -0.213, 0.029, -0.303, na},
+                                           {0.521, 0.003, 0.356, 0.082, na},
+                                           false};
+  static const QualityMeasurement fine{0.75e-6,
+                                       0.375e-6,
+                                       229.0,
+                                       78.1e6,
+                                       11.2e6,
+                                       {0.075, -0.214, 0.113, -0.123, na},
+                                       {0.521, 0.003, 0.356, 0.082, na},
+                                       false};
+  if (dimension != 2) return nullptr;  // 3D: study 3d-ladder not yet finished
   if (name == "draft") return &draft;
   if (name == "standard") return &standard;
   if (name == "fine") return &fine;

@@ -21,24 +21,26 @@ double qualityPresetSpacing(const std::string& name, int dimension);
 /// The keys a preset sets, as --set would give them; empty for "custom" or an unknown name.
 std::vector<KeyOverride> qualityPresetKeys(const std::string& name, int dimension);
 
-/// What a 2D preset was measured to cost and miss on the reference case (one thread, to 10 us): each
-/// metric's relative error against the finest run of the study (0.75 um, the `fine` preset itself, whose
-/// own error is not measured), and one run's noise in it (the largest change two runs perturbed by 1e-6
-/// in the impact speed make, relative to the finest run's value).
+/// What a preset was measured to cost and miss on its dimension's reference case (one thread, to 10 us;
+/// 2D cases/ysz-2d-45deg.toml, 3D cases/ysz-3d-45deg.toml): each metric's relative error against the
+/// finest rung of the study's ladder (2D 0.375 um, which no preset names; 3D 1.5 um, the `fine` preset
+/// itself, whose own error is not measured), and one run's noise in it (the largest change two runs
+/// perturbed by 1e-6 in the impact speed make, relative to the finest run's value). NaN: not measured.
 struct QualityMeasurement {
   double spacing = 0.0;
-  double cpu_seconds = 0.0;  ///< one thread, the reference case to 10 us
+  double reference_spacing = 0.0;  ///< the finest rung the errors are against
+  double cpu_seconds = 0.0;        ///< one thread, the reference case to 10 us
   double peak_memory_bytes = 0.0;
   double disk_bytes = 0.0;
-  /// xi final, xi max, deposited mass fraction, frozen-layer thickness at 10 us.
-  double error[4] = {0, 0, 0, 0};
-  double noise[4] = {0, 0, 0, 0};
+  /// xi final, xi max, deposited mass fraction, frozen-layer thickness at 10 us, footprint aspect ratio.
+  double error[5] = {0, 0, 0, 0, 0};
+  double noise[5] = {0, 0, 0, 0, 0};
   bool reference = false;  ///< the finest run: its error is not measured
 };
-/// The metrics of QualityMeasurement::error, as docs/accuracy-speed/presets.json names them.
-const char* const kQualityMetrics[4] = {"flattening_ratio_final", "flattening_ratio_max",
-                                        "deposited_mass_fraction", "frozen_layer"};
-/// The measurement of a 2D preset; nullptr for "custom" or a 3D case (not measured).
+/// The metrics of QualityMeasurement::error, as docs/accuracy-speed/presets*.json name them.
+const char* const kQualityMetrics[5] = {"flattening_ratio_final", "flattening_ratio_max",
+                                        "deposited_mass_fraction", "frozen_layer", "aspect_ratio_final"};
+/// The measurement of a preset in `dimension`; nullptr for "custom".
 const QualityMeasurement* qualityMeasurement(const std::string& name, int dimension);
 
 }  // namespace splat
