@@ -333,10 +333,10 @@ def preset_table(name, study, rows, w):
                  fmt(p["peak_memory_bytes"] / 2**20), fmt(p["disk_bytes"] / 2**20)]
         for k in metrics:
             e, x = p["error_vs_finest"][k], p["error_vs_extrapolated"][k]
-            text = "reference" if p["run"] == study["finest"] else pct(e)
+            text = ("–" if e is None else "reference") if p["run"] == study["finest"] else pct(e)
             nz = p["noise_floor_relative"][k]
             if nz is not None and p["run"] != study["finest"]:
-                text += f" (noise ±{100 * nz:.0f} %)"
+                text += f" (noise ±{100 * nz:.0f} %)" if nz >= 0.1 else f" (noise ±{100 * nz:.1f} %)"
             if x is not None:
                 text += f" ({pct(x)} against Richardson)"
             cells.append(text)
@@ -345,9 +345,11 @@ def preset_table(name, study, rows, w):
 
 
 def study_spacing(study):
-    """The case's own spacing: the baseline's."""
-    b = by_name(study, "baseline")
-    return b["spacing"] if b and b.get("spacing") else 0.0
+    """The case's own spacing: that of the ladder's rung that is the baseline."""
+    for r in study["runs"]:
+        if r["axis"] == "ladder" and r["same_as"] == "baseline" and r.get("spacing"):
+            return r["spacing"]
+    return 0.0
 
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -384,6 +386,8 @@ def ladder_findings(name, lad_study, w):
     rows = []
     for k in metrics:
         c = lad_study["convergence"][k]
+        if all(v is None for v in c["values"]):
+            continue  # not measured in this dimension (the frozen layer in 3D)
         vals = " / ".join(scaled(k, v) for v in c["values"])
         noise = (f"noise ±{100 * nf[k] / abs(base[k]):.1f} %" if nf.get(k) is not None and base.get(k) else "noise –")
         order = (f"observed order {fmt(c['order'])}" if c["order"] is not None else "no order") + \
@@ -393,7 +397,7 @@ def ladder_findings(name, lad_study, w):
     clean = [label(lad_study, k) for k in metrics if lad_study["convergence"][k]["clean"]]
     w(f"- **What the {name[:2].upper()} ladder converges.** At dx = " + sp + " um: " + "; ".join(rows) + ". " +
       (("Only " + ", ".join(clean) + " has a clean observed order. ") if clean else "No metric has a clean order. ") +
-      LADDER_READING[name])
+      (ladder3d_reading(lad_study) if name == "3d-ladder" else LADDER_READING[name]))
     if len(done) >= 2 and name == "2d-ladder":
         k = "flattening_ratio_max"
         a_, b_ = done[-2]["metrics"][k], done[-1]["metrics"][k]
@@ -409,8 +413,38 @@ def ladder_findings(name, lad_study, w):
 LADDER_READING = {
     "2d-ladder": "The final xi and the deposited mass are those of the largest piece left on the substrate and "
                  "move by more between two perturbed runs than between rungs.",
-    "3d-ladder": "",
+    "3d-ladder": "",  # ladder3d_reading: its numbers come from the study
 }
+
+
+def ladder3d_reading(study):
+    """What the 3D ladder shows: the coarsest rung tears, the two finer agree but for the aspect ratio."""
+    lad = sorted([r for r in study["runs"] if r["axis"] == "ladder"], key=lambda r: -r["spacing"])
+    if len(lad) < 3 or any(r["state"] != "done" for r in lad):
+        return ""
+    coarse, mid, fine = (r["metrics"] for r in lad)
+    h = [fmt(r["spacing"] * 1e6) for r in lad]
+    base = by_name(study, "baseline")["metrics"]
+    nf = study["noise_floor"]
+
+    def rel(k):
+        return (fine[k] - mid[k]) / abs(fine[k])
+
+    def noise(k):
+        return nf[k] / abs(base[k]) if nf.get(k) is not None and base.get(k) else None
+    text = (f"At dx = {h[0]} um the lamella tears into a net: {pct_abs(1 - coarse['deposited_mass_fraction'])} of "
+            f"the mass is off the splat, and xi final ({fmt(coarse['flattening_ratio_final'])}) and the aspect ratio "
+            f"({fmt(coarse['aspect_ratio_final'])}) are those of the net's largest piece. From {h[1]} um on it "
+            f"freezes into one splat: between {h[1]} and {h[2]} um xi final moves by "
+            f"{pct(rel('flattening_ratio_final'))} and the deposited mass by {pct(rel('deposited_mass_fraction'))} "
+            f"(noise ±{100 * noise('flattening_ratio_final'):.1f} % and ±{100 * noise('deposited_mass_fraction'):.1f} %), "
+            f"the aspect ratio by {pct(rel('aspect_ratio_final'))} ({fmt(mid['aspect_ratio_final'])} to "
+            f"{fmt(fine['aspect_ratio_final'])}, noise ±{100 * noise('aspect_ratio_final'):.1f} %): not converged. "
+            "The orders above are read through the torn coarsest rung, so none is clean. The noise runs are at the "
+            f"case's dx = {fmt(study_spacing(study) * 1e6)} um, where a coherent 3D splat moves by "
+            "less than a percent for one part in a million of the impact speed, unlike the torn 2D lamella. The "
+            "frozen layer is not measured in 3D.")
+    return text
 
 
 def findings(studies):

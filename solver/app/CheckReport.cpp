@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "CaseWarnings.h"
 #include "case/CaseReader.h"
@@ -100,17 +101,22 @@ void printQuality(std::ostream& os, const Case& c) {
     line(os, "                      the study's finest run: its own error is not measured");
     return;
   }
-  line(os,
-       "                      measured error against dx = %.3g um (one run's noise): "
-       "xi final %+.0f %% (%.1f %%), xi max %+.0f %% (%.1f %%),",
-       m->reference_spacing * 1e6, 100 * m->error[0], 100 * m->noise[0], 100 * m->error[1],
-       100 * m->noise[1]);
-  line(os,
-       "                      deposited mass %+.0f %% (%.1f %%), frozen layer at 10 us %+.0f %% (%.1f %%)%s",
-       100 * m->error[2], 100 * m->noise[2], 100 * m->error[3], 100 * m->noise[3],
-       std::isfinite(m->error[4]) ? "," : "");
-  if (std::isfinite(m->error[4]))
-    line(os, "                      aspect ratio %+.0f %% (%.1f %%)", 100 * m->error[4], 100 * m->noise[4]);
+  // "name +e % (n %)" for each measured metric, two to a line.
+  static const char* const names[5] = {"xi final", "xi max", "deposited mass", "frozen layer at 10 us",
+                                       "aspect ratio"};
+  std::vector<std::string> parts;
+  for (int k = 0; k < 5; ++k) {
+    if (!std::isfinite(m->error[k])) continue;
+    char b[96];
+    std::snprintf(b, sizeof b, "%s %+.0f %% (%.1f %%)", names[k], 100 * m->error[k], 100 * m->noise[k]);
+    parts.emplace_back(b);
+  }
+  line(os, "                      measured error against dx = %.3g um (one run's noise):",
+       m->reference_spacing * 1e6);
+  for (std::size_t k = 0; k < parts.size(); k += 2) {
+    const std::string pair = parts[k] + (k + 1 < parts.size() ? ", " + parts[k + 1] : "");
+    line(os, "                        %s%s", pair.c_str(), k + 2 < parts.size() ? "," : "");
+  }
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace splat {
 namespace {
 
 TEST(QualityPreset, QuotesTheCommittedStudy) {
-  for (int dim : {2}) {
+  for (int dim : {2, 3}) {
     const std::string file = dim == 2 ? "presets.json" : "presets-3d.json";
     std::ifstream in(std::string(SPLAT_SOURCE_DIR) + "/docs/accuracy-speed/" + file);
     ASSERT_TRUE(in) << "docs/accuracy-speed/" << file
@@ -60,7 +60,7 @@ TEST(QualityPreset, QuotesTheCommittedStudy) {
     EXPECT_EQ(checked, 3) << file;
   }
   EXPECT_EQ(qualityMeasurement("custom", 2), nullptr);
-  EXPECT_EQ(qualityMeasurement("standard", 3), nullptr);
+  EXPECT_EQ(qualityMeasurement("custom", 3), nullptr);
 }
 
 TEST(QualityPreset, CheckPrintsThePresetsMeasurementOrWhyItDoesNotApply) {
@@ -70,10 +70,11 @@ TEST(QualityPreset, CheckPrintsThePresetsMeasurementOrWhyItDoesNotApply) {
   EXPECT_NE(draft.str().find("quality               \"draft\": dx = 3 um; on the 2D reference case"),
             std::string::npos)
       << draft.str();
-  EXPECT_NE(draft.str().find("measured error against dx = 0.375 um (one run's noise): xi final -50 % (52.1 "
-                             "%), xi max -4 % (0.3 %)"),
-            std::string::npos)
+  EXPECT_NE(draft.str().find("measured error against dx = 0.375 um (one run's noise):\n"), std::string::npos)
       << draft.str();
+  EXPECT_NE(draft.str().find("xi final -50 % (52.1 %), xi max -4 % (0.3 %),\n"), std::string::npos)
+      << draft.str();
+  EXPECT_EQ(draft.str().find("aspect ratio"), std::string::npos) << "not measured in 2D\n" << draft.str();
   printCheckReport(
       overridden, readCaseString("name = \"t\"\nquality = \"draft\"\n[numerics]\nspacing = 2e-6\n", "t.toml"),
       e, false);
@@ -82,8 +83,21 @@ TEST(QualityPreset, CheckPrintsThePresetsMeasurementOrWhyItDoesNotApply) {
       << overridden.str();
   printCheckReport(three, readCaseString("name = \"t\"\nquality = \"fine\"\ndimension = 3\n", "t.toml"), e,
                    false);
-  EXPECT_NE(three.str().find("\"fine\": dx = 1.5 um (error and cost not measured)"), std::string::npos)
+  EXPECT_NE(three.str().find("\"fine\": dx = 1.5 um; on the 3D reference case"), std::string::npos)
       << three.str();
+  EXPECT_NE(three.str().find("the study's finest run: its own error is not measured"), std::string::npos)
+      << three.str();
+  std::ostringstream standard3;
+  printCheckReport(
+      standard3, readCaseString("name = \"t\"\nquality = \"standard\"\ndimension = 3\n", "t.toml"), e, false);
+  EXPECT_NE(standard3.str().find("measured error against dx = 1.5 um (one run's noise):\n"),
+            std::string::npos)
+      << standard3.str();
+  EXPECT_NE(standard3.str().find("deposited mass -1 % (0.5 %), aspect ratio -10 % (0.6 %)\n"),
+            std::string::npos)
+      << standard3.str();
+  EXPECT_EQ(standard3.str().find("frozen layer"), std::string::npos) << "not measured in 3D\n"
+                                                                     << standard3.str();
 }
 
 }  // namespace

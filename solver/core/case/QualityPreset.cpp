@@ -55,10 +55,33 @@ const QualityMeasurement* qualityMeasurement(const std::string& name, int dimens
                                        {0.075, -0.214, 0.113, -0.123, na},
                                        {0.521, 0.003, 0.356, 0.082, na},
                                        false};
-  if (dimension != 2) return nullptr;  // 3D: study 3d-ladder not yet finished
-  if (name == "draft") return &draft;
-  if (name == "standard") return &standard;
-  if (name == "fine") return &fine;
+  // docs/accuracy-speed/presets-3d.json (study 3d-ladder, 2026-12-22): cases/ysz-3d-45deg.toml to 10 us, one
+  // thread per run; errors against the ladder's finest rung, dx = 1.5 um, the `fine` preset itself, and the
+  // noise of two runs at the case's dx = 2 um. The frozen layer is not measured in 3D. At 3 um the lamella
+  // tears into a net, so the largest piece's aspect ratio is 14 times the splat's.
+  static const QualityMeasurement draft3{3e-6,
+                                         1.5e-6,
+                                         269.0,
+                                         357.6e6,
+                                         75.1e6,
+                                         {-0.831, 0.0274, -0.545, na, 13.0},
+                                         {0.0027, 0.00398, 0.00527, na, 0.00636},
+                                         false};
+  static const QualityMeasurement standard3{2e-6,
+                                            1.5e-6,
+                                            1464.0,
+                                            655.3e6,
+                                            166.2e6,
+                                            {-0.0145, -0.0116, -0.0136, na, -0.095},
+                                            {0.0027, 0.00398, 0.00527, na, 0.00636},
+                                            false};
+  static const QualityMeasurement fine3{
+      1.5e-6, 1.5e-6, 4810.0, 1125e6, 298.6e6, {na, na, na, na, na}, {0.0027, 0.00398, 0.00527, na, 0.00636},
+      true};
+  const bool three = dimension == 3;
+  if (name == "draft") return three ? &draft3 : &draft;
+  if (name == "standard") return three ? &standard3 : &standard;
+  if (name == "fine") return three ? &fine3 : &fine;
   return nullptr;
 }
 
