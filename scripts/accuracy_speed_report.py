@@ -182,24 +182,6 @@ def study_section(name, study, images, out):
         cells += [fmt(c["order"]), scaled(k, c["extrapolated"]), c["note"] or ("clean" if c["clean"] else "")]
         w("| " + " | ".join(cells) + " |")
     w("")
-    noise = noise_floor(study, shown)
-    if noise:
-        w("#### The noise floor\n")
-        w(NOISE_TEXT)
-        head = ["metric", "largest change of a perturbed run", "choices that change it by more"]
-        w("| " + " | ".join(head) + " |")
-        w("|" + "---|" * len(head))
-        for k in shown:
-            if k not in noise:
-                continue
-            beyond = [run_label(r) for r in own_runs(study)
-                      if r["axis"] not in ("baseline", "ladder", PERTURBATION_AXIS)
-                      and r["change_vs_baseline"][k] is not None and abs(r["change_vs_baseline"][k]) > noise[k]]
-            cells = [label(study, k), "agrees" if k == "splashed" and noise[k] == 0 else
-                     ("differs" if k == "splashed" else f"{100 * noise[k]:.1f} %"),
-                     ", ".join(beyond) if beyond else "none"]
-            w("| " + " | ".join(cells) + " |")
-        w("")
     pictures = [r for r in own_runs(study)
                 if os.path.exists(os.path.join(study["_dir"], "images", r["folder"] + ".png"))]
     if pictures:
@@ -216,23 +198,6 @@ def study_section(name, study, images, out):
         img = f"{name}-{k}.png"
         if pareto_plot(study, k, os.path.join(images, img), f"{name}: {label(study, k)}"):
             w(f"![{name} {k}](images/accuracy-speed/{img})\n")
-
-
-PERTURBATION_AXIS = "droplet.speed"
-
-
-def noise_floor(study, keys):
-    """The largest |change against the baseline| of each metric over the perturbed runs (impact speed
-    x (1 +- 1e-6)): a choice whose change is below it is not resolved by one run."""
-    perturbed = [r for r in own_runs(study) if r["axis"] == PERTURBATION_AXIS]
-    if not perturbed:
-        return {}
-    out = {}
-    for k in keys:
-        ch = [abs(r["change_vs_baseline"][k]) for r in perturbed if r["change_vs_baseline"][k] is not None]
-        if ch:
-            out[k] = max(ch)
-    return out
 
 
 def runs_spacings(study):
@@ -397,7 +362,7 @@ def ladder_findings(name, lad_study, w):
     clean = [label(lad_study, k) for k in metrics if lad_study["convergence"][k]["clean"]]
     w(f"- **What the {name[:2].upper()} ladder converges.** At dx = " + sp + " um: " + "; ".join(rows) + ". " +
       (("Only " + ", ".join(clean) + " has a clean observed order. ") if clean else "No metric has a clean order. ") +
-      (ladder3d_reading(lad_study) if name == "3d-ladder" else LADDER_READING[name]))
+      LADDER_READING[name](lad_study))
     if len(done) >= 2 and name == "2d-ladder":
         k = "flattening_ratio_max"
         a_, b_ = done[-2]["metrics"][k], done[-1]["metrics"][k]
@@ -407,14 +372,6 @@ def ladder_findings(name, lad_study, w):
               f"±{100 * nf[k] / abs(base[k]):.1f} % between the perturbed runs at the baseline's dx: at the finest "
               "rung the lamella's sheets stay connected farther before they tear (its splat image below), so the "
               "largest xi is not resolved by this ladder either.")
-
-
-# What each ladder's numbers mean (read from its images and tables; the numbers are above).
-LADDER_READING = {
-    "2d-ladder": "The final xi and the deposited mass are those of the largest piece left on the substrate and "
-                 "move by more between two perturbed runs than between rungs.",
-    "3d-ladder": "",  # ladder3d_reading: its numbers come from the study
-}
 
 
 def ladder3d_reading(study):
@@ -445,6 +402,16 @@ def ladder3d_reading(study):
             "less than a percent for one part in a million of the impact speed, unlike the torn 2D lamella. The "
             "frozen layer is not measured in 3D.")
     return text
+
+
+def ladder2d_reading(study):
+    """What the 2D ladder's final xi and deposited mass are (read from its images)."""
+    return ("The final xi and the deposited mass are those of the largest piece left on the substrate and "
+            "move by more between two perturbed runs than between rungs.")
+
+
+# What each ladder's numbers mean, after its orders.
+LADDER_READING = {"2d-ladder": ladder2d_reading, "3d-ladder": ladder3d_reading}
 
 
 def findings(studies):
@@ -509,7 +476,6 @@ def findings(studies):
                   fmt((v + 0.45 * 2 * h) * 1e6) for v, h in zip(fl["values"], fl["spacings"])) +
               " um (an estimate, not a measurement): the layer is 1-2 smoothing lengths thick at 10 us, and "
               "its thickness is set by that lag until h is well below it.")
-        pr = [r for r in a["runs"] if r["name"] in ("spacing=0.375e-6",)]
     extra = st.get("_finest_attempt")
     if extra:
         w(extra)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -102,13 +103,12 @@ void printQuality(std::ostream& os, const Case& c) {
     return;
   }
   // "name +e % (n %)" for each measured metric, two to a line.
-  static const char* const names[5] = {"xi final", "xi max", "deposited mass", "frozen layer at 10 us",
-                                       "aspect ratio"};
   std::vector<std::string> parts;
-  for (int k = 0; k < 5; ++k) {
+  for (std::size_t k = 0; k < std::size(kQualityMetricLabels); ++k) {
     if (!std::isfinite(m->error[k])) continue;
     char b[96];
-    std::snprintf(b, sizeof b, "%s %+.0f %% (%.1f %%)", names[k], 100 * m->error[k], 100 * m->noise[k]);
+    std::snprintf(b, sizeof b, "%s %+.0f %% (%.1f %%)", kQualityMetricLabels[k], 100 * m->error[k],
+                  100 * m->noise[k]);
     parts.emplace_back(b);
   }
   line(os, "                      measured error against dx = %.3g um (one run's noise):",

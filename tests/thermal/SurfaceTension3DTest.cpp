@@ -24,6 +24,7 @@
 #include <cstdio>
 
 #include "Calibration.h"
+#include "LaplaceSurvey.h"
 #include "ThermalScenes.h"
 #include "case/CaseReader.h"
 #include "physics/surface/CalibrationFile.h"
@@ -72,27 +73,12 @@ TEST(SurfaceTension, LaplacePressureWithin10PercentAfterCalibration3D) {
 TEST(SurfaceTension, DISABLED_ConvergenceSurvey3D) {
   const double dxs[3] = {3e-6, 2e-6, 1.5e-6};
   double err[3];
-  for (int k = 0; k < 3; ++k) {
-    Case c = thermal::surfaceDropCase(SurfaceTensionModel::PairwiseCosine, 3, dxs[k]);
-    c.physics.calibration_file = "calibration/pairwise-cosine.toml";
-    const CalibrationRelation rel = findRelation(c, calibrationPath(c));
-    const auto [p0, slope] = thermal::relationFit(rel);
-    (void)slope;
-    CalibrationSettings s;
-    s.target_sigma = 0.45;
-    s.sound_speed = 30;
-    s.settle_times = 4;
-    s.average_times = 2;
-    const double strength = s.target_sigma / rel.sigmaPerStrengthAt(dxs[k]);
-    const LaplaceSample drop = measureStaticDrop(c, 25.5e-6, strength, s);
-    const double dp = drop.pressure - p0 * strength / rel.strength;
-    const double want = 2.0 * s.target_sigma / drop.radius;
-    err[k] = (dp - want) / want;
-    std::printf(
-        "dx = %.2f um: R = %.2f um, p_in - p0 = %.0f Pa vs 2 sigma/R = %.0f Pa, %+.1f %%, %ld steps\n",
-        dxs[k] * 1e6, drop.radius * 1e6, dp, want, 100 * err[k], drop.steps);
-    std::fflush(stdout);
-  }
+  CalibrationSettings s;
+  s.target_sigma = 0.45;
+  s.sound_speed = 30;
+  s.settle_times = 4;
+  s.average_times = 2;
+  for (int k = 0; k < 3; ++k) err[k] = thermal::laplaceAtSpacing(3, dxs[k], 25.5e-6, s).error;
   std::printf("observed order: %.2f, %.2f (spacing ratios 1.5, 1.33)\n",
               std::log(std::abs(err[0] / err[1])) / std::log(1.5),
               std::log(std::abs(err[1] / err[2])) / std::log(4.0 / 3.0));

@@ -29,6 +29,7 @@
 #include <cstdio>
 
 #include "Calibration.h"
+#include "LaplaceSurvey.h"
 #include "ThermalScenes.h"
 #include "case/CaseReader.h"
 #include "physics/surface/CalibrationFile.h"
@@ -84,24 +85,7 @@ TEST(SurfaceTension, LaplacePressureWithin10PercentAfterCalibration2D) {
 TEST(SurfaceTension, DISABLED_ConvergenceSurvey2D) {
   const double dxs[3] = {3e-6, 1.5e-6, 0.75e-6};
   double err[3];
-  for (int k = 0; k < 3; ++k) {
-    Case c = thermal::surfaceDropCase(SurfaceTensionModel::PairwiseCosine, 2, dxs[k]);
-    c.physics.calibration_file = "calibration/pairwise-cosine.toml";
-    const CalibrationRelation rel = findRelation(c, calibrationPath(c));
-    const auto [p0, slope] = thermal::relationFit(rel);
-    (void)slope;
-    const CalibrationSettings s = laplaceSettings();
-    const double strength = s.target_sigma / rel.sigmaPerStrengthAt(dxs[k]);
-    const LaplaceSample drop = measureStaticDrop(c, 19.5e-6, strength, s);
-    const double dp = drop.pressure - p0 * strength / rel.strength;
-    const double want = s.target_sigma / drop.radius;
-    err[k] = (dp - want) / want;
-    std::printf(
-        "dx = %.2f um: R = %.2f um, p_in - p0 = %.0f Pa vs sigma/R = %.0f Pa, %+.1f %% (+- %.1f %% between "
-        "realisations), %ld steps\n",
-        dxs[k] * 1e6, drop.radius * 1e6, dp, want, 100 * err[k], 100 * drop.error / want, drop.steps);
-    std::fflush(stdout);
-  }
+  for (int k = 0; k < 3; ++k) err[k] = thermal::laplaceAtSpacing(2, dxs[k], 19.5e-6, laplaceSettings()).error;
   std::printf("observed order: %.2f, %.2f\n", std::log2(std::abs(err[0] / err[1])),
               std::log2(std::abs(err[1] / err[2])));
 }

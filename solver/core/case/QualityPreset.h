@@ -40,6 +40,9 @@ struct QualityMeasurement {
 /// The metrics of QualityMeasurement::error, as docs/accuracy-speed/presets*.json name them.
 const char* const kQualityMetrics[5] = {"flattening_ratio_final", "flattening_ratio_max",
                                         "deposited_mass_fraction", "frozen_layer", "aspect_ratio_final"};
+/// The same metrics as `splatsph check` names them.
+const char* const kQualityMetricLabels[5] = {"xi final", "xi max", "deposited mass", "frozen layer at 10 us",
+                                             "aspect ratio"};
 /// The measurement of a preset in `dimension`; nullptr for "custom".
 const QualityMeasurement* qualityMeasurement(const std::string& name, int dimension);
 
