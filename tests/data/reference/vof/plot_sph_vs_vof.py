@@ -1,11 +1,17 @@
 #!/usr/bin/python3
 """SPH against the Gerris VOF reference, one figure per scene (docs/images/vof-normal.png, vof-45.png).
 
-The SPH curves come from the VOF comparison test, which writes them when SPLAT_VOF_CURVES is set:
-  curves=$(mktemp -d)
+The SPH curves come from the VOF comparison test, which writes them when SPLAT_VOF_CURVES is set
+(the test's resolutions, 1.5 and 1 um; others through SPLAT_VOF_SET, each into its own folder):
+  curves=$(mktemp -d); mkdir $curves/dx2
   SPLAT_VOF_CURVES=$curves OMP_NUM_THREADS=1 build/bin/splat_physics_tests --gtest_filter='*ImpactAgainstVof*'
-  /usr/bin/python3 tests/data/reference/vof/plot_sph_vs_vof.py "$curves" docs/images
+  SPLAT_VOF_CURVES=$curves/dx2 SPLAT_VOF_SET="numerics.spacing=2e-6;droplet.gap=1e-6" OMP_NUM_THREADS=1 \
+      build/bin/splat_physics_tests --gtest_filter='*ImpactAgainstVof*Dx1p5'
+  /usr/bin/python3 tests/data/reference/vof/plot_sph_vs_vof.py docs/images "$curves" "$curves/dx2"
+The VOF spread is the wetted coverage at the test's fixed height d/64 (wet_cov_d64_over_d where the
+curve file has it, else wet_cov_over_d, the same at level 8).
 """
+import glob
 import csv
 import os
 import sys
@@ -25,7 +31,10 @@ def read(path):
     return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
-def main(curves, out):
+COLOURS = {2.0: "tab:orange", 1.5: "tab:blue", 1.0: "tab:green", 0.75: "tab:purple"}
+
+
+def main(out, dirs):
     for png, title, vof, sph in SCENES:
         fig, axs = plt.subplots(1, 3, figsize=(13, 3.6))
         for level, style in (("L8", "k-"), ("L9", "k--")):
@@ -35,23 +44,26 @@ def main(curves, out):
             v = read(path)
             t = [1e6 * x for x in v["time_s"]]
             label = "VOF %s (%d cells/d)" % (level, 64 if level == "L8" else 128)
-            axs[0].plot(t, v["wet_cov_over_d"], style, label=label)
+            axs[0].plot(t, v.get("wet_cov_d64_over_d", v["wet_cov_over_d"]), style, label=label)
             axs[1].plot(t, v["frac_below20"], style, label=label)
             axs[2].plot(t, v["ejected_frac"], style, label=label)
-        for name, colour in (("Dx2p0", "tab:orange"), ("Dx1p5", "tab:blue")):
-            path = os.path.join(curves, sph + name + ".csv")
-            if not os.path.exists(path):
-                continue
-            s = read(path)
+        runs = []
+        for d in dirs:
+            for path in glob.glob(os.path.join(d, sph + "Dx*.csv")):
+                s = read(path)
+                runs.append((-s["dx_m"][0], s))
+        for _, s in sorted(runs, key=lambda r: r[0]):
             t = [1e6 * x for x in s["time_s"]]
-            label = "SPH dx = %.1f um" % (1e6 * s["dx_m"][0])
+            dx = round(1e6 * s["dx_m"][0], 2)
+            label = "SPH dx = %g um" % dx
+            colour = COLOURS.get(dx, None)
             axs[0].plot(t, s["covered_spread_factor"], "o-", color=colour, ms=3, label=label)
             axs[1].plot(t, s["near_wall_mass_fraction"], "o-", color=colour, ms=3, label=label)
             axs[2].plot(t, s["detached_mass_fraction"], "o-", color=colour, ms=3, label=label)
         axs[0].set_ylabel("spread factor (wetted length / d)")
         axs[1].set_ylabel("liquid fraction below z = 20 um")
         axs[2].set_ylabel("detached fraction")
-        axs[2].set_ylim(-0.02, 0.3)
+        axs[2].set_ylim(-0.005, 0.12)
         for ax in axs:
             ax.set_xlabel("t [us]")
             ax.grid(alpha=0.3)
@@ -63,4 +75,4 @@ def main(curves, out):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1], sys.argv[2:])

@@ -111,6 +111,11 @@ def measures(G, xc):
     else:
         r["wet_len_over_d"] = r["wet_cov_over_d"] = 0.0
         x_up = x_down = float("nan")
+    # wetted coverage at a fixed height, the level-8 first row d/64 (two rows at level 9): a column is
+    # wet when its mean T below z = d/64 exceeds 0.5, so every level (and the SPH test) counts the same
+    # layer of liquid on the wall
+    nrow = max(1, int(round((1.0 / 64) / h)))
+    r["wet_cov_d64_over_d"] = int((T[:nrow].mean(axis=0) > 0.5).sum()) * h
     r["x_down_um"] = x_down * D_UM
     r["x_up_um"] = x_up * D_UM
     r["x_mid_um"] = 0.5 * (x_up + x_down) * D_UM
@@ -160,7 +165,7 @@ def measures(G, xc):
     return r
 
 
-COLS = ["time_s", "wet_len_over_d", "wet_cov_over_d", "x_down_um", "x_up_um", "x_mid_um",
+COLS = ["time_s", "wet_len_over_d", "wet_cov_over_d", "wet_cov_d64_over_d", "x_down_um", "x_up_um", "x_mid_um",
         "ext_over_d", "ext_attached_over_d", "hmax_um", "hmax_attached_um", "film_mid_um",
         "frac_below20", "ejected_frac", "ejected_frac_thr05", "unassigned_frac_thr05",
         "n_pieces", "n_wall_pieces", "n_pieces_thr05", "main_piece_frac", "area_d2",
