@@ -1,6 +1,6 @@
 // The 2D planar impact against the committed volume-of-fluid reference (Gerris at 128 cells per
-// diameter, level 9, to 5 us; tests/data/reference/vof/README.md): a 60 um YSZ droplet at 80 m/s on a
-// no-slip substrate, hydrodynamics only, normal (case A) and 45 deg from the normal (case B), in the
+// diameter, level 9, its curves to 5 us; tests/data/reference/vof/README.md): a 60 um YSZ droplet at 80 m/s
+// on a no-slip substrate, hydrodynamics only, normal (case A) and 45 deg from the normal (case B), in the
 // coherent-film formulation of cases/validation/impact-2d-vof.toml, at dx = 1.5 um (the reference
 // case's) and 1 um. Every 0.25 us from 0.5 to 5 us the spread factor (the wetted length without dry
 // gaps over d; particles/ImpactMetrics.h) must be within 10 % of the VOF's, the bound. Both
