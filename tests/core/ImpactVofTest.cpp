@@ -124,7 +124,11 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
                    "detached_mass_fraction,largest_cluster_fraction,volume_error\n");
   }
   double worst_spread = 0.0, worst_volume = 0.0, detached_end = 0.0, vof_detached_end = 0.0;
-  for (int k = 2; k <= 20; ++k) {
+  // SPLAT_VOF_END (s, up to the VOF's 10 us) samples on past 5 us for the curves; the bounds stay on 0.5-5
+  // us.
+  const char* end_env = std::getenv("SPLAT_VOF_END");
+  const int k_end = end_env ? static_cast<int>(std::lround(std::stod(end_env) / 0.25e-6)) : 20;
+  for (int k = 2; k <= std::max(k_end, 20); ++k) {
     const double t = 0.25e-6 * k;
     sim->setStepLimit(t);
     while (sim->time() < t * (1 - 1e-12)) sim->step();
@@ -137,13 +141,15 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
     }
     const double spread_vof = vof.at("wet_cov_d64_over_d", t);
     const double err = m.covered_spread_factor / spread_vof - 1.0;
-    worst_spread = std::max(worst_spread, std::abs(err));
-    worst_volume = std::max(worst_volume, std::abs(v / v0 - 1.0));
-    detached_end = m.detached_mass_fraction;
-    vof_detached_end = vof.at("ejected_frac", t);
+    if (k <= 20) {
+      worst_spread = std::max(worst_spread, std::abs(err));
+      worst_volume = std::max(worst_volume, std::abs(v / v0 - 1.0));
+      detached_end = m.detached_mass_fraction;
+      vof_detached_end = vof.at("ejected_frac", t);
+    }
     std::printf("  %5.2f  %6.3f (%6.3f) %+6.1f %%  %5.3f (%5.3f)   %5.3f (%5.3f)    %5.3f  %+.2f %%\n",
                 1e6 * t, m.covered_spread_factor, spread_vof, 100 * err, m.near_wall_mass_fraction,
-                vof.at("frac_below20", t), m.detached_mass_fraction, vof_detached_end,
+                vof.at("frac_below20", t), m.detached_mass_fraction, vof.at("ejected_frac", t),
                 m.largest_cluster_fraction, 100 * (v / v0 - 1.0));
     if (curves)
       std::fprintf(curves, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t, dx, m.covered_spread_factor,
