@@ -98,7 +98,7 @@ void printQuality(std::ostream& os, const Case& c) {
        "%.0f CPU s on one thread, %.0f MiB peak, %.0f MiB on disk (docs/accuracy-speed.md)",
        name.c_str(), dx * 1e6, c.dimension, m->cpu_seconds, m->peak_memory_bytes / 1048576.0,
        m->disk_bytes / 1048576.0);
-  if (m->reference) {
+  if (m->reference()) {
     line(os, "                      the study's finest run: its own error is not measured");
     return;
   }

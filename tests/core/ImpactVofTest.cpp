@@ -24,6 +24,7 @@
 // docs/images/vof-*.png.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -126,10 +127,12 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
   double worst_spread = 0.0, worst_volume = 0.0, detached_end = 0.0, vof_detached_end = 0.0;
   // SPLAT_VOF_END (s, up to the VOF's 10 us) samples on past 5 us for the curves; the bounds stay on 0.5-5
   // us.
+  constexpr double kSample = 0.25e-6;  // the VOF curves' rows
+  constexpr int kLastBounded = 20;     // 5 us
   const char* end_env = std::getenv("SPLAT_VOF_END");
-  const int k_end = end_env ? static_cast<int>(std::lround(std::stod(end_env) / 0.25e-6)) : 20;
-  for (int k = 2; k <= std::max(k_end, 20); ++k) {
-    const double t = 0.25e-6 * k;
+  const int k_end = end_env ? static_cast<int>(std::lround(std::stod(end_env) / kSample)) : kLastBounded;
+  for (int k = 2; k <= std::max(k_end, kLastBounded); ++k) {
+    const double t = kSample * k;
     sim->setStepLimit(t);
     while (sim->time() < t * (1 - 1e-12)) sim->step();
     const FluidSample f = sim->fluidSample({"Mass", "Density"});
@@ -141,7 +144,7 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
     }
     const double spread_vof = vof.at("wet_cov_d64_over_d", t);
     const double err = m.covered_spread_factor / spread_vof - 1.0;
-    if (k <= 20) {
+    if (k <= kLastBounded) {
       worst_spread = std::max(worst_spread, std::abs(err));
       worst_volume = std::max(worst_volume, std::abs(v / v0 - 1.0));
       detached_end = m.detached_mass_fraction;

@@ -42,13 +42,13 @@ TEST(QualityPreset, QuotesTheCommittedStudy) {
       near(m->cpu_seconds, p["cpu_time_s"].get<double>(), "CPU time");
       near(m->peak_memory_bytes, p["peak_memory_bytes"].get<double>(), "peak memory");
       near(m->disk_bytes, p["disk_bytes"].get<double>(), "disk");
-      EXPECT_EQ(m->reference, p["run"] == j["finest"].get<std::string>()) << name;
+      EXPECT_EQ(m->reference(), p["run"] == j["finest"].get<std::string>()) << name;
       for (int k = 0; k < 5; ++k) {
         const std::string key = kQualityMetrics[k];
         const nlohmann::json none;
         const auto& e = p["error_vs_finest"].contains(key) ? p["error_vs_finest"][key] : none;
         const auto& n = p["noise_floor_relative"].contains(key) ? p["noise_floor_relative"][key] : none;
-        if (m->reference || e.is_null()) {
+        if (m->reference() || e.is_null()) {
           EXPECT_TRUE(std::isnan(m->error[k])) << name << ": " << key << " is not measured";
         } else {
           near(m->error[k], e.get<double>(), "error of " + key);

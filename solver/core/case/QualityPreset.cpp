@@ -40,9 +40,8 @@ QualityMeasurement measured(double dx, double finest, double cpu, double memory,
   m.cpu_seconds = cpu;
   m.peak_memory_bytes = memory;
   m.disk_bytes = disk;
-  m.reference = dx == finest;  // the finest rung: its own error is not measured
   for (std::size_t k = 0; k < error.size(); ++k) {
-    m.error[k] = m.reference ? na : error[k];
+    m.error[k] = m.reference() ? na : error[k];
     m.noise[k] = noise[k];
   }
   return m;

@@ -35,7 +35,8 @@ struct QualityMeasurement {
   /// xi final, xi max, deposited mass fraction, frozen-layer thickness at 10 us, footprint aspect ratio.
   double error[5] = {0, 0, 0, 0, 0};
   double noise[5] = {0, 0, 0, 0, 0};
-  bool reference = false;  ///< the finest run: its error is not measured
+  /// The finest rung itself: its error is not measured.
+  bool reference() const { return spacing == reference_spacing; }
 };
 /// The metrics of QualityMeasurement::error, as docs/accuracy-speed/presets*.json name them.
 const char* const kQualityMetrics[5] = {"flattening_ratio_final", "flattening_ratio_max",

@@ -47,12 +47,8 @@ def main(out, dirs):
             axs[0].plot(t, v.get("wet_cov_d64_over_d", v["wet_cov_over_d"]), style, label=label)
             axs[1].plot(t, v["frac_below20"], style, label=label)
             axs[2].plot(t, v["ejected_frac"], style, label=label)
-        runs = []
-        for d in dirs:
-            for path in glob.glob(os.path.join(d, sph + "Dx*.csv")):
-                s = read(path)
-                runs.append((-s["dx_m"][0], s))
-        for _, s in sorted(runs, key=lambda r: r[0]):
+        runs = [read(p) for d in dirs for p in glob.glob(os.path.join(d, sph + "Dx*.csv"))]
+        for s in sorted(runs, key=lambda s: -s["dx_m"][0]):  # coarsest first
             t = [1e6 * x for x in s["time_s"]]
             dx = round(1e6 * s["dx_m"][0], 2)
             label = "SPH dx = %g um" % dx
