@@ -11,6 +11,8 @@ shading, then reads the PNGs back:
     frame when the run's phase mass fractions do (so the colours are not swapped);
   * the scale bar is a horizontal dark run (full width at half maximum) of scale_bar_m / metres_per_pixel pixels (+-3) in the
     bottom band;
+  * in the side view the substrate is one flat band of its colour, without gaps between the wall
+    particles (which drew a moire in the top view);
   * the temperature colouring gives the same size and a different image.
 """
 import argparse
@@ -26,6 +28,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 WIDTH, HEIGHT = 360, 240
 MIN_PIXELS = 40      # a few particle discs at this size
 TOLERANCE = 8        # per channel, out of 255 (edges are blended)
+SUBSTRATE = (140, 140, 140)  # splat_scene.SUBSTRATE_COLOR, 0.55 of 255
 failures = []
 
 
@@ -53,6 +56,18 @@ def phase_colours(preset_path):
 
 def count(img, rgb):
     return int(np.sum(np.all(np.abs(img - rgb) <= TOLERANCE, axis=2)))
+
+
+def substrate_coverage(img):
+    """Share of substrate-coloured pixels inside the substrate band's rows (the rows where that colour
+    spans a fifth of the width, their first and last left out), each row from its first to its last
+    such pixel."""
+    sub = np.all(np.abs(img[..., :3].astype(int) - np.array(SUBSTRATE)) <= TOLERANCE, axis=2)
+    rows = np.nonzero(sub.sum(axis=1) > 0.2 * img.shape[1])[0][1:-1]
+    if len(rows) == 0:
+        return 0.0
+    spans = [sub[r, np.nonzero(sub[r])[0].min():np.nonzero(sub[r])[0].max() + 1] for r in rows]
+    return float(np.mean([sp.mean() for sp in spans]))
 
 
 def render(launcher, run, out, color, views, extra=()):
@@ -131,6 +146,9 @@ def main():
             rows = (n + cols - 1) // cols
             shape = read_png(m["file"]).shape[:2]
             check(shape == (rows * HEIGHT, cols * WIDTH), "%s: montage of %d panels is %dx%d" % (view, n, shape[1], shape[0]))
+    if "side" in views:
+        cov = substrate_coverage(read_png(manifest["frames"][0]["files"]["side"]))
+        check(cov >= 0.98, "side: the substrate band is %.1f %% its flat colour (>= 98 %%: no gaps)" % (100 * cov))
     temp = render(a.launcher, a.run, os.path.join(a.out, "temperature"), "temperature", views[0])
     t_img = read_png(temp["frames"][0]["files"][views[0]])
     p_img = read_png(manifest["frames"][0]["files"][views[0]])
