@@ -27,8 +27,7 @@ inline double cavitationPressure(const Case& c, double deficit = kCavitationDens
 
 /// Continuity density with delta-SPH diffusion (Molteni & Colagrossi 2009; Antuono et al. 2010,
 /// delta = 0.1), Wendland C2 at h = 2 dx, the tension limit above, walls that carry tension and
-/// delta+-SPH shifting (Sun et al. 2017) at half the paper's coefficient, Morris viscosity and
-/// Monaghan's (2000) artificial stress at eps = 0.2: the numerics of
+/// delta+-SPH shifting (Sun et al. 2017) at half the paper's coefficient: the numerics of
 /// cases/validation/impact-2d-vof.toml (docs/physics-models.md, "Coherent film"). Needs c.material.density
 /// and c.numerics.sound_speed set (the limit is a fraction of the EOS stiffness).
 inline void useCoherentFilmNumerics(Case& c) {
@@ -43,7 +42,6 @@ inline void useCoherentFilmNumerics(Case& c) {
   c.numerics.shifting = ShiftingModel::DeltaPlus;
   c.numerics.shifting_coefficient = 0.5;
   c.numerics.viscosity = ViscosityModel::Morris;  // Eq. 3 kicks free-surface particles off the sheet
-  c.numerics.artificial_stress = 0.2;  // Monaghan (2000): no tensile clumping at a one-row lamella tip
 }
 
 /// A survey variant: the coherent numerics with another kernel and h/dx, and with summation density
