@@ -14,15 +14,16 @@
 // (VOF 0.003 normal, 0.000 at 45 deg): normal 5.5 % / 0.039 (1.5 um), 8.6 % / 0.076 (1 um); 45 deg
 // 6.2 % / 0.053, 8.1 % / 0.068; with SPLAT_VOF_SET at 2 um 14.9 % / 0.003 and 8.1 % / 0.025, at
 // 0.75 um 6.2 % / 0.092 and 7.6 % / 0.043. One run's detached fraction is noisy: three runs with the
-// impact speed x (1 +- 1e-6) read 0.076 / 0.066 / 0.064 at 1 um (normal), so the bounds sit above the
-// largest. Against the level-8 curves (64 cells, caseX_L8.csv, the reference until 2026-12-22) the spread
-// errors were 10.5 / 7.2 / 5.8 % (normal, 2 / 1.5 / 1 um). The study's formulation (summation + clamp, cubic
-// h = dx) is -88 % / 85 points at 1.5 um; at h = 1.5 dx, walls that only push: the film lifts off (-95 % / 49
-// points at 5 us; with shifting -100 % / 100), walls with tension but no shifting -64 % / 25
-// (docs/physics-models.md, "Coherent film"). With SPLAT_VOF_SET="key=value;key=value" the runs take those
-// case overrides on top (a survey of variants: docs/physics-models.md, "Coherent film"). With
-// SPLAT_VOF_CURVES=DIR set, each run also writes its curves to DIR/<test name>.csv, from which
-// tests/data/reference/vof/plot_sph_vs_vof.py draws docs/images/vof-*.png.
+// impact speed x (1, 1 +- 1e-6) read 0.039 / 0.037 / 0.036 and 0.053 / 0.047 / 0.036 at 1.5 um (normal, 45
+// deg), 0.076 / 0.066 / 0.064 and 0.068 / 0.053 / 0.056 at 1 um, so the bounds sit above the largest. Against
+// the level-8 curves (64 cells, caseX_L8.csv, the reference until 2026-12-22) the spread errors were 10.5
+// / 7.2 / 5.8 % (normal, 2 / 1.5 / 1 um). The study's formulation (summation + clamp, cubic h = dx) is -88 %
+// / 85 points at 1.5 um; at h = 1.5 dx, walls that only push: the film lifts off (-95 % / 49 points at 5 us;
+// with shifting -100 % / 100), walls with tension but no shifting -64 % / 25 (docs/physics-models.md,
+// "Coherent film"). With SPLAT_VOF_SET="key=value;key=value" the runs take those case overrides on top (a
+// survey of variants: docs/physics-models.md, "Coherent film"). With SPLAT_VOF_CURVES=DIR set, each run also
+// writes its curves to DIR/<test name>.csv, from which tests/data/reference/vof/plot_sph_vs_vof.py draws
+// docs/images/vof-*.png.
 #include <gtest/gtest.h>
 
 #include <algorithm>
