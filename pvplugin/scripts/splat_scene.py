@@ -180,20 +180,19 @@ class Scene:
     def _particles(self, source, view, colored):
         d = pv.Show(source, view, "GeometryRepresentation")
         d.SetRepresentationType("Point Gaussian")
-        d.GaussianRadius = 0.5 * self.spacing
-        d.ShaderPreset = "Sphere" if self.args.shading == "sphere" else "Plain circle"
-        if not colored:
-            # The substrate as one flat grey: unlit discs that overlap (radius 0.75 dx > the lattice's
-            # half-diagonal), so its regular lattice draws no moire against the pixel grid.
-            d.ShaderPreset = "Plain circle"
-            d.GaussianRadius = 0.75 * self.spacing
-            d.Ambient, d.Diffuse = 1.0, 0.0
         if colored:
+            d.GaussianRadius = 0.5 * self.spacing
+            d.ShaderPreset = "Sphere" if self.args.shading == "sphere" else "Plain circle"
             pv.ColorBy(d, ("POINTS", "Phase" if self.args.color == "phase" else "Temperature"))
             d.LookupTable = self.lut
             if self.args.color == "temperature":
                 self.lut.RescaleTransferFunction(*self.temperature_range_used)
         else:
+            # The substrate as one flat grey: unlit discs that overlap (radius 0.75 dx > the lattice's
+            # half-diagonal), so its regular lattice draws no moire against the pixel grid.
+            d.GaussianRadius = 0.75 * self.spacing
+            d.ShaderPreset = "Plain circle"
+            d.Ambient, d.Diffuse = 1.0, 0.0
             d.ColorArrayName = ["POINTS", ""]
             d.AmbientColor = SUBSTRATE_COLOR
             d.DiffuseColor = SUBSTRATE_COLOR

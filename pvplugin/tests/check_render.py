@@ -66,8 +66,11 @@ def substrate_coverage(img):
     rows = np.nonzero(sub.sum(axis=1) > 0.2 * img.shape[1])[0][1:-1]
     if len(rows) == 0:
         return 0.0
-    spans = [sub[r, np.nonzero(sub[r])[0].min():np.nonzero(sub[r])[0].max() + 1] for r in rows]
-    return float(np.mean([sp.mean() for sp in spans]))
+    shares = []
+    for r in rows:
+        cols = np.nonzero(sub[r])[0]
+        shares.append(sub[r, cols[0]:cols[-1] + 1].mean())
+    return float(np.mean(shares))
 
 
 def render(launcher, run, out, color, views, extra=()):

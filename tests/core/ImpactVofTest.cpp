@@ -145,17 +145,18 @@ TEST_P(ImpactAgainstVof, SpreadDetachedFractionAndVolume) {
       v0 += f.fields[0][i] / rho0;
     }
     const double spread_vof = vof.at("wet_cov_d64_over_d", t);
+    const double detached_vof = vof.at("ejected_frac", t);
     const double err = m.covered_spread_factor / spread_vof - 1.0;
     if (k <= kLastBounded) {
       worst_spread = std::max(worst_spread, std::abs(err));
       worst_volume = std::max(worst_volume, std::abs(v / v0 - 1.0));
       detached_end = m.detached_mass_fraction;
-      vof_detached_end = vof.at("ejected_frac", t);
+      vof_detached_end = detached_vof;
     }
     std::printf("  %5.2f  %6.3f (%6.3f) %+6.1f %%  %5.3f (%5.3f)   %5.3f (%5.3f)    %5.3f  %+.2f %%\n",
                 1e6 * t, m.covered_spread_factor, spread_vof, 100 * err, m.near_wall_mass_fraction,
-                vof.at("frac_below20", t), m.detached_mass_fraction, vof.at("ejected_frac", t),
-                m.largest_cluster_fraction, 100 * (v / v0 - 1.0));
+                vof.at("frac_below20", t), m.detached_mass_fraction, detached_vof, m.largest_cluster_fraction,
+                100 * (v / v0 - 1.0));
     if (curves)
       std::fprintf(curves, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t, dx, m.covered_spread_factor,
                    m.spread_factor, m.near_wall_mass_fraction, m.detached_mass_fraction,
