@@ -2,7 +2,7 @@
 # Generate a Gerris (gerris2D 1.3.2) input for the 2D planar impact of a molten YSZ
 # droplet on a flat no-slip substrate.
 #
-#   make_gfs.sh NAME LEVEL XC UX UY TEND NBOX  > NAME.gfs
+#   make_gfs.sh NAME LEVEL XC UX UY TEND NBOX [half]  > NAME.gfs
 #
 #   NAME   label written into the header comment (the output goes to stdout)
 #   LEVEL  finest refinement level; finest cell = 4d / 2^LEVEL (8 -> d/64 = 0.9375 um)
@@ -10,15 +10,20 @@
 #   UX UY  droplet velocity in units of U0 = 80 m/s (the wall normal is +z, impact has UY < 0)
 #   TEND   end time in units of d/U0 = 0.75 us (10 us -> 13.3333333)
 #   NBOX   number of 4d x 4d boxes in a row along x (domain x = [0, 4 NBOX] d, z = [0, 4] d)
+#   half   optional: the left end is Gerris's default boundary, a free-slip wall, i.e. a symmetry
+#          plane; with XC = 0 a normal impact is solved on its right half only (half the cells)
 #
 # Units: length d = 60 um, velocity U0 = 80 m/s, time d/U0 = 0.75 us, density rho_l = 5890.
 # Gerris coordinates: box 1 is centred on the origin, so x_gerris = x - 2, y_gerris = z - 2
 # (the substrate is y_gerris = -2).  post.py undoes this shift.
 set -e
-if [ $# -ne 7 ]; then
-  echo "usage: $0 NAME LEVEL XC UX UY TEND NBOX" >&2; exit 1
+if [ $# -ne 7 ] && [ $# -ne 8 ]; then
+  echo "usage: $0 NAME LEVEL XC UX UY TEND NBOX [half]" >&2; exit 1
 fi
-NAME=$1; LEVEL=$2; XC=$3; UX=$4; UY=$5; TEND=$6; NBOX=$7
+NAME=$1; LEVEL=$2; XC=$3; UX=$4; UY=$5; TEND=$6; NBOX=$7; HALF=${8:-}
+if [ -n "$HALF" ] && [ "$HALF" != half ]; then
+  echo "$0: the 8th argument is 'half' or nothing, got '$HALF'" >&2; exit 1
+fi
 
 # physical properties (SI) and the non-dimensional groups
 RHOL=5890; MUL=0.008; SIGMA=0.45; RHOA=1.2; MUA=1.8e-5; D=60e-6; U0=80
@@ -76,14 +81,22 @@ $NBOX $NEDGE GfsSimulation GfsBox GfsGEdge {} {
   OutputSimulation { start = 4 } snap-3us.gfs
   OutputSimulation { start = 6.66666666667 } snap-5us.gfs
   OutputSimulation { start = 13.3333333333 } snap-10us.gfs
-}
 HDR
+# the long runs (level 10, or a half run): a snapshot every 0.5 us as well, to restart from
+if [ -n "$HALF" ] || [ "$LEVEL" -ge 10 ]; then
+  for k in 3 5 7 8 9 11 12 13 14 15 16 17 18 19; do   # 1.5, 2.5, 3.5, 4, 4.5, 5.5 ... 9.5 us
+    t=$(awk "BEGIN{printf \"%.12g\", $k * 0.666666666667}")
+    us=$(awk "BEGIN{printf \"%g\", $k * 0.5}")
+    echo "  OutputSimulation { start = $t } snap-${us}us.gfs"
+  done
+fi
+echo "}"
 
 # boxes: substrate (bottom) no-slip, open top, open left end and right end
 i=1
 while [ $i -le $NBOX ]; do
   B="bottom = Boundary { BcDirichlet U 0 } top = BoundaryOutflow"
-  [ $i -eq 1 ] && B="$B left = BoundaryOutflow"
+  [ $i -eq 1 ] && [ -z "$HALF" ] && B="$B left = BoundaryOutflow"   # half: symmetry plane
   [ $i -eq $NBOX ] && B="$B right = BoundaryOutflow"
   echo "GfsBox { $B }"
   i=$((i+1))

@@ -4,7 +4,8 @@
     /usr/bin/python3 plot.py
 
 caseA.png / caseB.png: spread factor, fraction of liquid below 20 um and detached (ejected)
-fraction vs time, from caseX_L8.csv (and caseX_L9.csv where it exists).
+fraction vs time, from every curve file of the case that exists (caseX_L8, caseX_L9, caseX_L10, and
+case A's half-domain runs caseAh_L9, caseAh_L10).
 caseX_L<level>_shapes.png: liquid volume fraction T at 1, 2, 5 and 10 us from the text dumps
 (run_caseX_L<level>/, not kept in git), with the T = 0.5 contour.
 """
@@ -19,7 +20,12 @@ import numpy as np
 import post
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-STYLE = {8: dict(color="C0", ls="-"), 9: dict(color="C3", ls="--")}
+RUNS = {  # curve files per case, with their line style
+    "caseA": [("caseA_L8", dict(color="C0", ls="-")), ("caseA_L9", dict(color="C3", ls="--")),
+              ("caseAh_L9", dict(color="C2", ls="-.")), ("caseAh_L10", dict(color="k", ls="-"))],
+    "caseB": [("caseB_L8", dict(color="C0", ls="-")), ("caseB_L9", dict(color="C3", ls="--")),
+              ("caseB_L10", dict(color="k", ls="-"))],
+}
 
 
 def read_csv(name):
@@ -33,13 +39,13 @@ def read_csv(name):
 
 def curves(case, title):
     fig, ax = plt.subplots(1, 3, figsize=(14, 4.2))
-    for lev in (8, 9):
-        d = read_csv("%s_L%d" % (case, lev))
+    for name, st in RUNS[case]:
+        d = read_csv(name)
         if d is None:
             continue
         t = d["time_s"] * 1e6
-        st = STYLE[lev]
-        lab = "L%d (d/%d)" % (lev, 2 ** (lev - 2))
+        _, lev, _, _ = post.parse_name(name)
+        lab = "L%d (d/%d)%s" % (lev, 2 ** (lev - 2), ", half" if name.startswith("caseAh") else "")
         ax[0].plot(t, d["wet_len_over_d"], label=lab + " wetted length", **st)
         ax[0].plot(t, d["ext_over_d"], color=st["color"], ls=":", label=lab + " total x-extent")
         ax[1].plot(t, d["frac_below20"], label=lab, **st)
@@ -68,10 +74,15 @@ def shapes(name, times_us=(1, 2, 5, 10)):
     ks = [k for k in ks if k in files]
     if not ks:
         return
+    half = post.CASES[case].get("half", False)
+    if half:  # mirrored, drawn as the full case
+        xc, nbox = xc + nbox * post.BOX, 2 * nbox
     lx = post.BOX * nbox * post.D_UM
     fig, ax = plt.subplots(len(ks), 1, figsize=(13, 2.8 * len(ks)), squeeze=False)
     for a, k in zip(ax[:, 0], ks):
-        G = post.load_grid(files[k], level, nbox)
+        G = post.load_grid(files[k], level, nbox // 2 if half else nbox)
+        if half:
+            G = post.mirrored(G)
         r = post.measures(G, xc)
         ext = [-xc * post.D_UM, lx - xc * post.D_UM, 0, post.BOX * post.D_UM]
         T = G["T"]
@@ -104,6 +115,6 @@ if __name__ == "__main__":
     curves("caseA", "case A: normal impact, YSZ d = 60 um, 80 m/s (2D planar VOF, Gerris)")
     curves("caseB", "case B: 45 deg impact, YSZ d = 60 um, 80 m/s, +x downstream (2D planar VOF, Gerris)")
     for c in ("caseA", "caseB"):
-        for lev in (8, 9):
-            if os.path.isdir(os.path.join(HERE, "run_%s_L%d" % (c, lev))):
-                shapes("%s_L%d" % (c, lev))
+        for name, _ in RUNS[c]:
+            if os.path.isdir(os.path.join(HERE, "run_" + name)):
+                shapes(name)

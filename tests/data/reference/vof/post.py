@@ -24,16 +24,27 @@ BOX = 4.0                # box size in d
 CASES = {                # droplet-centre x (d) and number of boxes, as in run.sh
     "caseA": dict(xc=8.0, nbox=4),
     "caseB": dict(xc=6.0, nbox=5),
+    "caseAh": dict(xc=0.0, nbox=2, half=True),   # case A's right half (symmetry plane at x = 0)
 }
 FOUR = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]])   # 4-connectivity
 
 
 def parse_name(name):
-    m = re.match(r"(case[AB])_L(\d+)$", name)
-    if not m:
-        raise SystemExit("name must look like caseA_L8, got %r" % name)
+    m = re.match(r"(case[AB]h?)_L(\d+)$", name)
+    if not m or m.group(1) not in CASES:
+        raise SystemExit("name must look like caseA_L8 (cases %s), got %r" % (", ".join(CASES), name))
     c = CASES[m.group(1)]
     return m.group(1), int(m.group(2)), c["xc"], c["nbox"]
+
+
+def mirrored(G):
+    """A half run's grid with its mirror image left of the symmetry plane (U changes sign): the full
+    case's grid, droplet centre at the middle, so every measure reads as for the full domain."""
+    F = dict(G)
+    F["T"] = np.concatenate([G["T"][:, ::-1], G["T"]], axis=1)
+    F["U"] = np.concatenate([-G["U"][:, ::-1], G["U"]], axis=1)
+    F["V"] = np.concatenate([G["V"][:, ::-1], G["V"]], axis=1)
+    return F
 
 
 def dump_files(rundir):
@@ -180,7 +191,9 @@ def process(name, here):
     rows = []
     for k, t, p in files:
         G = load_grid(p, level, nbox)
-        r = measures(G, xc)
+        if CASES[case].get("half"):
+            G = mirrored(G)
+        r = measures(G, xc + nbox * BOX if CASES[case].get("half") else xc)
         r["time_s"] = k * DT_OUT_S
         rows.append(r)
     out = os.path.join(here, name + ".csv")

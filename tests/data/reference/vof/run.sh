@@ -3,6 +3,7 @@
 #   ./run.sh                 -> level 8, both cases
 #   ./run.sh 9               -> level 9, both cases
 #   ./run.sh 9 caseA 6.6667  -> level 9, case A only, to t = 6.6667 d/U0 (5 us)
+#   ./run.sh 10 caseAh 6.6667 -> case A at level 10 on its right half (symmetry plane at x = 0)
 # Each run goes to run_<case>_L<level>/ (ignored by git); the wall time is written to
 # run_<case>_L<level>/walltime.txt and the Gerris log to run_<case>_L<level>/log.
 set -e
@@ -16,6 +17,7 @@ for C in $CASES; do
   case $C in
     caseA) ./make_gfs.sh $N $LEVEL 8 0 -1 $TEND 4 > $N.gfs ;;                      # normal impact
     caseB) ./make_gfs.sh $N $LEVEL 6 0.70710678 -0.70710678 $TEND 5 > $N.gfs ;;    # 45 deg
+    caseAh) ./make_gfs.sh $N $LEVEL 0 0 -1 $TEND 2 half > $N.gfs ;;               # normal, right half
     *) echo "unknown case $C" >&2; exit 1 ;;
   esac
   rm -rf run_$N && mkdir run_$N && cp $N.gfs run_$N/
