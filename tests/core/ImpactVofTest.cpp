@@ -12,19 +12,19 @@
 // At dx = 2 and 1.5 um these are the bounds, 10 % and 5 points. Measured 2026-12-22 (one
 // thread), worst spread / mean detached (VOF 0 in both scenes): normal 9.4 % / 0.003 (2 um), 5.8 % /
 // 0.037 (1.5 um); 45 deg 8.1 % / 0.023, 6.2 % / 0.045 (runs 0.053 / 0.047 / 0.036). At 1 um (one run)
-// the spread holds (normal 10.0 % at 0.5 us, bound 11 %; 45 deg 8.1 %) and the detached fraction does
-// NOT: 0.076 and 0.068, bound 9 points. The SPH lamella tip sheds drops of 5-9 particles at about 1.25 V
-// from 0.25 us on, more as dx shrinks (0.092 at 0.75 um), while the VOF's rim stays on the wall to 5 us
-// at 64, 128 and 256 cells (docs/validation.md). Against the full-domain level-9 case A (caseA_L9.csv,
-// the reference until this change; its rim lifted off from 2.25 us and shed 1 %, which neither its
-// half-domain rerun nor level 10 does) the normal spread read 14.9 / 5.5 / 8.6 % at 2 / 1.5 / 1 um, and
-// against level 8 10.5 / 7.2 / 5.8 %. The study's formulation (summation + clamp, cubic h = dx) is -88 %
-// / 85 points at 1.5 um; at h = 1.5 dx, walls that only push: the film lifts off (-95 % / 49 points at 5 us;
-// with shifting -100 % / 100), walls with tension but no shifting -64 % / 25 (docs/physics-models.md,
-// "Coherent film"). With SPLAT_VOF_SET="key=value;key=value" the runs take those case overrides on top (a
-// survey of variants: docs/physics-models.md, "Coherent film"). With SPLAT_VOF_CURVES=DIR set, each run also
-// writes its curves to DIR/<scene>[_speed+-1e-6].csv, from which tests/data/reference/vof/plot_sph_vs_vof.py
-// draws docs/images/vof-*.png.
+// neither meets the bounds: the spread is 10.03 % at the normal impact's first sample, 0.5 us
+// (bound 11 %; 45 deg 8.1 %), and the detached fraction 0.076 and 0.068 (bound 9 points). The SPH lamella tip
+// sheds drops of 5-9 particles at about 1.25 V from 0.25 us on, more as dx shrinks (0.092 at 0.75 um), while
+// the VOF's rim stays on the wall to 5 us at 64, 128 and 256 cells (docs/validation.md). Against the
+// full-domain level-9 case A (caseA_L9.csv, the reference until this change; its rim lifted off from 2.25 us
+// and shed 1 %, which neither its half-domain rerun nor level 10 does) the normal spread read 14.9 / 5.5
+// / 8.6 % at 2 / 1.5 / 1 um, and against level 8 10.5 / 7.2 / 5.8 %. The study's formulation (summation +
+// clamp, cubic h = dx) is -88 % / 85 points at 1.5 um; at h = 1.5 dx, walls that only push: the film lifts
+// off (-95 % / 49 points at 5 us; with shifting -100 % / 100), walls with tension but no shifting -64 % / 25
+// (docs/physics-models.md, "Coherent film"). With SPLAT_VOF_SET="key=value;key=value" the runs take those
+// case overrides on top (a survey of variants: docs/physics-models.md, "Coherent film"). With
+// SPLAT_VOF_CURVES=DIR set, each run also writes its curves to DIR/<scene>[_speed+-1e-6].csv, from which
+// tests/data/reference/vof/plot_sph_vs_vof.py draws docs/images/vof-*.png.
 #include <gtest/gtest.h>
 
 #include <algorithm>
