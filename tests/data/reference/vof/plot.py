@@ -68,21 +68,16 @@ def curves(case, title):
 
 
 def shapes(name, times_us=(1, 2, 5, 10)):
-    case, level, xc, nbox = post.parse_name(name)
+    case, level, _, _ = post.parse_name(name)
     files = {k: p for k, t, p in post.dump_files(os.path.join(HERE, "run_" + name))}
     ks = [int(round(t / 0.25)) for t in times_us]
     ks = [k for k in ks if k in files]
     if not ks:
         return
-    half = post.CASES[case].get("half", False)
-    if half:  # mirrored, drawn as the full case
-        xc, nbox = xc + nbox * post.BOX, 2 * nbox
-    lx = post.BOX * nbox * post.D_UM
     fig, ax = plt.subplots(len(ks), 1, figsize=(13, 2.8 * len(ks)), squeeze=False)
     for a, k in zip(ax[:, 0], ks):
-        G = post.load_grid(files[k], level, nbox // 2 if half else nbox)
-        if half:
-            G = post.mirrored(G)
+        G, xc, nbox = post.case_grid(case, files[k], level)  # a half run mirrored: drawn as the full case
+        lx = post.BOX * nbox * post.D_UM
         r = post.measures(G, xc)
         ext = [-xc * post.D_UM, lx - xc * post.D_UM, 0, post.BOX * post.D_UM]
         T = G["T"]

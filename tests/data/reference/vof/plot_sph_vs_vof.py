@@ -64,7 +64,7 @@ def main(out, dirs):
         axs[0].set_ylabel("spread factor (wetted length / d)")
         axs[1].set_ylabel("liquid fraction below z = 20 um")
         axs[2].set_ylabel("detached fraction")
-        axs[2].set_ylim(-0.005, 0.12)
+        axs[2].set_ylim(bottom=-0.005)
         for ax in axs:
             ax.set_xlabel("t [us]")
             ax.grid(alpha=0.3)

@@ -47,6 +47,15 @@ def mirrored(G):
     return F
 
 
+def case_grid(case, path, level):
+    """(grid of one dump, droplet-centre x in d to measure from, boxes along x): a half run mirrored."""
+    c = CASES[case]
+    G = load_grid(path, level, c["nbox"])
+    if c.get("half"):
+        return mirrored(G), c["xc"] + c["nbox"] * BOX, 2 * c["nbox"]
+    return G, c["xc"], c["nbox"]
+
+
 def dump_files(rundir):
     """[(k, time_in_d/U0, path)], k = output index (time = k * 0.25 us)."""
     out = []
@@ -190,10 +199,8 @@ def process(name, here):
         raise SystemExit("no dumps in run_%s" % name)
     rows = []
     for k, t, p in files:
-        G = load_grid(p, level, nbox)
-        if CASES[case].get("half"):
-            G = mirrored(G)
-        r = measures(G, xc + nbox * BOX if CASES[case].get("half") else xc)
+        G, x0, _ = case_grid(case, p, level)
+        r = measures(G, x0)
         r["time_s"] = k * DT_OUT_S
         rows.append(r)
     out = os.path.join(here, name + ".csv")
