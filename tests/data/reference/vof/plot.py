@@ -44,8 +44,8 @@ def curves(case, title):
         if d is None:
             continue
         t = d["time_s"] * 1e6
-        _, lev, _, _ = post.parse_name(name)
-        lab = "L%d (d/%d)%s" % (lev, 2 ** (lev - 2), ", half" if name.startswith("caseAh") else "")
+        c, lev, _, _ = post.parse_name(name)
+        lab = "L%d (d/%d)%s" % (lev, 2 ** (lev - 2), ", half" if post.CASES[c].get("half") else "")
         ax[0].plot(t, d["wet_len_over_d"], label=lab + " wetted length", **st)
         ax[0].plot(t, d["ext_over_d"], color=st["color"], ls=":", label=lab + " total x-extent")
         ax[1].plot(t, d["frac_below20"], label=lab, **st)

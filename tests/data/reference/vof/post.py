@@ -193,7 +193,7 @@ COLS = ["time_s", "wet_len_over_d", "wet_cov_over_d", "wet_cov_d64_over_d", "x_d
 
 
 def process(name, here):
-    case, level, xc, nbox = parse_name(name)
+    case, level, _, _ = parse_name(name)
     files = dump_files(os.path.join(here, "run_" + name))
     if not files:
         raise SystemExit("no dumps in run_%s" % name)
